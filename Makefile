@@ -1,0 +1,105 @@
+# pendular — build, test and benchmark.  Every target is one word:
+#   make            build/libpendular.a, build/pendular (CLI), build/pendulard
+#   make run        build and start the daemon on 127.0.0.1:8080
+#   make test       install missing Debian packages (when root), build, run all tests
+#   make bench      accuracy-vs-time table      make bench-http   wrk against the daemon
+#   make asan       the test suite under ASan+UBSan   make leakcheck   valgrind
+#   make fuzz       libFuzzer targets for a bounded time   make lint   cppcheck
+CC      ?= cc
+OPT     ?= -O2
+WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+           -Wpointer-arith -Wcast-qual -Wformat=2 -Wundef -Wdouble-promotion
+ifeq ($(CI),true)
+WARN    += -Werror
+endif
+CFLAGS  ?= $(OPT) -g
+CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(EXTRA_CFLAGS)
+CPPFLAGS += -Ilib -Iserver
+LDFLAGS += $(EXTRA_LDFLAGS)
+B       ?= build
+
+LIB_SRC    := $(wildcard lib/*.c)
+LIB_OBJ    := $(LIB_SRC:%.c=$(B)/obj/%.o)
+SRV_SRC    := $(filter-out server/main.c,$(wildcard server/*.c))
+SRV_OBJ    := $(SRV_SRC:%.c=$(B)/obj/%.o)
+TEST_SRC   := $(wildcard tests/test_*.c)
+TEST_BIN   := $(TEST_SRC:tests/%.c=$(B)/tests/%)
+BENCH_SRC  := $(wildcard tests/bench/*.c)
+BENCH_BIN  := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
+SRV_LIBS   := -lmicrohttpd -ljansson -lsqlite3 -lpthread
+TEST_LIBS  := -lcmocka -lcurl $(SRV_LIBS)
+
+.PHONY: all lib cli server tests test run bench bench-http asan leakcheck fuzz fuzz-smoke lint clean deps
+all: lib cli server
+
+lib: $(B)/libpendular.a
+cli: $(B)/pendular
+server: $(B)/pendulard
+tests: $(TEST_BIN)
+
+$(B)/obj/%.o: %.c $(wildcard lib/*.h server/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
+
+$(B)/libpendular.a: $(LIB_OBJ)
+	@mkdir -p $(B)
+	rm -f $@ && ar rcs $@ $^
+
+SRV_LIB    := $(if $(SRV_OBJ),$(B)/libpendulard.a)
+$(B)/libpendulard.a: $(SRV_OBJ)
+	@mkdir -p $(B)
+	rm -f $@ && ar rcs $@ $^
+
+$(B)/pendular: $(B)/obj/lib/cli/main.o $(B)/libpendular.a
+	$(CC) $(CFLAGS) $^ -o $@ $(LDFLAGS) -lm
+
+$(B)/pendulard: $(B)/obj/server/main.o $(SRV_LIB) $(B)/libpendular.a
+	$(CC) $(CFLAGS) $^ -o $@ $(LDFLAGS) $(SRV_LIBS) -lm
+
+$(B)/tests/%: tests/%.c tests/testutil.h $(SRV_LIB) $(B)/libpendular.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $< $(SRV_LIB) $(B)/libpendular.a -o $@ $(LDFLAGS) $(TEST_LIBS) -lm
+
+$(B)/bench/%: tests/bench/%.c $(B)/libpendular.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $< $(B)/libpendular.a -o $@ $(LDFLAGS) -lm
+
+deps:
+	@sh tests/deps.sh
+
+# Each test binary runs from the repo root (tests read ../shared/data and api/).
+test: deps
+	@$(MAKE) --no-print-directory all tests
+	@sh tests/run_tests.sh $(B) $(TEST_BIN)
+
+run: deps
+	@$(MAKE) --no-print-directory server
+	./$(B)/pendulard $(ARGS)
+
+bench: deps
+	@$(MAKE) --no-print-directory $(BENCH_BIN)
+	@sh tests/bench/run_bench.sh $(B)
+
+bench-http: deps
+	@$(MAKE) --no-print-directory server
+	@sh tests/bench/run_bench_http.sh $(B)
+
+asan: deps
+	@$(MAKE) --no-print-directory B=build/asan CC=clang OPT=-O1 \
+	  EXTRA_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+	  EXTRA_LDFLAGS="-fsanitize=address,undefined" test
+
+leakcheck: deps all tests
+	@sh tests/leakcheck.sh $(B)
+
+fuzz: deps
+	@sh tests/fuzz/run_fuzz.sh $(B) $(or $(FUZZ_SECONDS),60)
+
+fuzz-smoke: deps
+	@sh tests/fuzz/run_fuzz.sh $(B) 5
+
+lint:
+	cppcheck --enable=warning,performance,portability --error-exitcode=1 --inline-suppr -q -Ilib -Iserver lib server
+
+clean:
+	rm -rf $(B)

@@ -1,0 +1,61 @@
+/*
+ * model.h — the internal interface every physics model implements.
+ *
+ * A model is a small const table (GSL style): a name, a default tolerance, a
+ * solve function and, optionally, its own rupture (existence or stability)
+ * limit.  Adding a model is adding one file that defines one such table and
+ * one line in the registry of models.c; the driver (pendular.c), the CLI, the
+ * server and the tests do not change.
+ *
+ * The driver validates the case and options, applies the rupture criterion,
+ * and only then calls solve(), so a model may assume: 0 < r <= 1, d >= 0,
+ * V* in [PENDULAR_MIN_VOLUME, PENDULAR_MAX_VOLUME], 0 <= theta < 90 degrees,
+ * and d no larger than the rupture distance of the chosen criterion.
+ */
+#ifndef PENDULAR_MODEL_H
+#define PENDULAR_MODEL_H
+
+#include "pendular.h"
+
+typedef struct pendular_model_type {
+    const char *name;
+    double default_tolerance; /* used when options.tolerance == 0 */
+
+    /* solve: fill out->force, force_tension, force_pressure, pressure,
+     * filling angles, neck/meridian radius, centre, iterations, residual and
+     * (optionally) state[] for warm starts.  warm may be NULL or a previous
+     * result of this model.  tol is the effective tolerance (> 0).  On
+     * failure fill err (via pendular_fail) and return its status; the driver
+     * zeroes *out.  Must not touch out->rupture_distance / ruptured. */
+    pendular_status (*solve)(const pendular_ncase *nc, const pendular_options *o,
+                             double tol, const pendular_nresult *warm,
+                             pendular_nresult *out, pendular_error *err);
+
+    /* limit: the model's own rupture distance d* for nc (its separation is
+     * ignored), or NULL if the model has none (then rupture "model" gives
+     * PENDULAR_ENOTSUP). */
+    pendular_status (*limit)(const pendular_ncase *nc, const pendular_options *o,
+                             double tol, double *d_rup, pendular_error *err);
+} pendular_model_type;
+
+/* The registry (models.c). */
+const pendular_model_type *pendular_model_find(const char *name);
+
+/* The built-in model tables, one per file. */
+extern const pendular_model_type pendular_model_toroidal;        /* toroidal.c */
+extern const pendular_model_type pendular_model_toroidal_newton; /* toroidal_newton.c */
+
+/* pendular_fail: fill *err (which may be NULL) with status, field and a
+ * printf-style message; returns status, so a model can
+ * `return pendular_fail(err, PENDULAR_EMAXITER, NULL, "...")`. */
+pendular_status pendular_fail(pendular_error *err, pendular_status status,
+                              const char *field, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+/* Degrees to radians (exactly the same expression everywhere). */
+#define PENDULAR_DEG (3.14159265358979323846 / 180.0)
+
+#endif /* PENDULAR_MODEL_H */
