@@ -1,0 +1,41 @@
+/*
+ * models.c — the registry of physics models, in the order they are listed
+ * (pendular_model_name).  Adding a model: define its pendular_model_type in a
+ * file of its own, declare it in model.h, add one line here.
+ */
+#include <string.h>
+
+#include "model.h"
+
+static const pendular_model_type *const models[] = {
+    &pendular_model_toroidal,
+    &pendular_model_toroidal_newton,
+};
+
+/* pendular_model_count: how many models this build has. */
+size_t pendular_model_count(void)
+{
+    return sizeof models / sizeof models[0];
+}
+
+/* pendular_model_name: the i-th model's static name, or NULL past the end. */
+const char *pendular_model_name(size_t i)
+{
+    return i < pendular_model_count() ? models[i]->name : NULL;
+}
+
+/* pendular_model_find: the table of the model called name (NULL means the
+ * default, "toroidal"), or NULL if there is none. */
+const pendular_model_type *pendular_model_find(const char *name)
+{
+    if (name == NULL) return models[0];
+    for (size_t i = 0; i < pendular_model_count(); i++)
+        if (strcmp(models[i]->name, name) == 0) return models[i];
+    return NULL;
+}
+
+/* pendular_model_known: 1 if name names a model, else 0 (NULL is not a name). */
+int pendular_model_known(const char *name)
+{
+    return name != NULL && pendular_model_find(name) != NULL;
+}
