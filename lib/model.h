@@ -55,6 +55,11 @@ pendular_status pendular_fail(pendular_error *err, pendular_status status,
 #endif
     ;
 
+/* pi (M_PI is not ISO C). */
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 /* Degrees to radians (exactly the same expression everywhere). */
 #define PENDULAR_DEG (3.14159265358979323846 / 180.0)
 

@@ -1,0 +1,88 @@
+/*
+ * toroidal.c — the default model, "toroidal": the seed paper's toroidal
+ * approximation in its reduced form.  By the law of cosines the circle centre
+ * lies at sqrt(1 + rho^2 + 2 rho cos theta_a) from A's centre and at
+ * sqrt(r^2 + rho^2 + 2 r rho cos theta_b) from B's, so the five equations of
+ * the paper (7-10, 14) collapse to V*(rho) = V*, solved by torus_solve_volume
+ * (Brent on ln V in ln(rho - rho_pinch), the bracket's lower end the analytic
+ * pinch radius).  Its own rupture limit ("model") is the existence limit: the
+ * largest gap at which the pinched bridge (eta = rho) still holds the volume.
+ */
+#include <float.h>
+#include <math.h>
+
+#include "model.h"
+#include "torus.h"
+
+/* toroidal_solve: the model's solve (see model.h).  warm->state[0] is the
+ * previous rho; state[0] of the result is this rho. */
+static pendular_status toroidal_solve(const pendular_ncase *nc, const pendular_options *o,
+                                      double tol, const pendular_nresult *warm,
+                                      pendular_nresult *out, pendular_error *err)
+{
+    torus_setup s;
+    torus_geom g;
+    int iters = 0;
+    torus_setup_init(&s, nc);
+    double guess = warm ? warm->state[0] : 0.0;
+    pendular_status st = torus_solve_volume(&s, nc->volume, tol, o->max_iterations, guess, &g,
+                                            &iters, err);
+    out->iterations = iters;
+    if (st != PENDULAR_OK) return st;
+    torus_force(&s, &g, out);
+    out->residual = fabs(g.volume / nc->volume - 1.0);
+    out->state[0] = g.rho;
+    return PENDULAR_OK;
+}
+
+/* pinch_volume: V* of the pinched bridge (eta = rho) at gap d for the case
+ * nc, or +HUGE_VAL where no toroidal bridge exists at that gap. */
+static double pinch_volume(const pendular_ncase *nc, double d)
+{
+    pendular_ncase c = *nc;
+    torus_setup s;
+    torus_geom g;
+    c.separation = d;
+    torus_setup_init(&s, &c);
+    if (s.rho1 < 0.0 || torus_geometry(&s, 0.0, &g) != 0) return HUGE_VAL;
+    return g.volume;
+}
+
+/* toroidal_limit: the existence limit d* where the pinch volume equals V*
+ * (the pinch volume grows with d from 0 at contact): geometric bracketing in
+ * d, then bisection on ln d to the tolerance. */
+static pendular_status toroidal_limit(const pendular_ncase *nc, const pendular_options *o,
+                                      double tol, double *d_rup, pendular_error *err)
+{
+    double V = nc->volume;
+    double lo = 0.0, hi = cbrt(V);
+    int n = 0;
+    while (pinch_volume(nc, hi) < V) {
+        lo = hi;
+        hi *= 2.0;
+        if (++n > 60)
+            return pendular_fail(err, PENDULAR_EMAXITER, NULL,
+                                 "toroidal: existence limit not bracketed");
+    }
+    if (lo == 0.0) lo = hi * 1e-6;
+    while (pinch_volume(nc, lo) >= V) {
+        hi = lo;
+        lo *= 0.01;
+        if (++n > 200 || lo < DBL_MIN)
+            return pendular_fail(err, PENDULAR_EMAXITER, NULL,
+                                 "toroidal: existence limit not bracketed");
+    }
+    double t = fmax(tol, 1e-15);
+    for (int i = 0; i < 200 && hi - lo > t * hi; i++) {
+        double mid = sqrt(lo * hi);
+        if (mid <= lo || mid >= hi) break;
+        if (pinch_volume(nc, mid) < V) lo = mid; else hi = mid;
+    }
+    (void)o;
+    *d_rup = lo;
+    return PENDULAR_OK;
+}
+
+const pendular_model_type pendular_model_toroidal = {
+    "toroidal", 1e-13, toroidal_solve, toroidal_limit,
+};

@@ -1,0 +1,297 @@
+/*
+ * toroidal_newton.c — "toroidal-newton": the seed paper's own algorithm
+ * (section 3, appendix 3) for the toroidal model.  Start from the perfectly
+ * wettable bridge (theta = 0: the circle tangent to both spheres, one
+ * unknown rho, solved bracketed by torus_solve_volume), then step the contact
+ * angles from 0 to (theta_a, theta_b) in `increments` equal steps, solving the
+ * five equations f(X) = 0, X = (x_A, x_B, xi, eta, rho), by Newton-Raphson
+ * with the analytic Jacobian at each step.
+ *
+ * The equations (derived here, not taken from the printed appendix, whose
+ * f4 is wrong — PHYSICS.md):
+ *   f1 = (x_A - xi)^2 + (y_A - eta)^2 - rho^2,      y_A = sqrt(1 - x_A^2)
+ *   f2 = (x_B - xi)^2 + (y_B - eta)^2 - rho^2,      y_B = sqrt(r^2 - (L - x_B)^2)
+ *   f3 = sin(ta) [n_A . (Omega - P_A)] - cos(ta) [n_A x (Omega - P_A)]
+ *      = s_a (x_A xi + y_A eta - 1) - c_a (x_A eta - y_A xi)
+ *   f4 = the same condition at B, in the mirrored frame (the cross product
+ *        changes sign), times r:
+ *      = s_b [(x_B - L)(xi - x_B) + y_B (eta - y_B)]
+ *        + c_b [(x_B - L)(eta - y_B) - y_B (xi - x_B)]
+ *   f5 = pi [G(x_B - xi) - G(x_A - xi)] - V_capA - V_capB - V*,
+ *        G(u) = (eta^2 + rho^2) u - u^3/3 - eta u w - eta rho^2 asin(u/rho),
+ *        w = sqrt(rho^2 - u^2)   (eq. 15, with arctan(-u/w) = -asin(u/rho))
+ * with dG/du = (eta - w)^2, dG/deta = 2 eta u - u w - rho^2 asin(u/rho),
+ * dG/drho = 2 rho u - 2 eta rho asin(u/rho), dV_capA/dx_A = -pi y_A^2 and
+ * dV_capB/dx_B = pi y_B^2.  A test checks every entry against central
+ * differences.  Rows are scaled (1/rho^2, 1/rho^2, 1/rho, 1/(r rho), 1/V*)
+ * for the convergence test only; the Newton step is unaffected by row scaling.
+ *
+ * Representation: X is stored relative to the poles of the spheres,
+ * Z = (h_A, h_B, e) = (1 - x_A, x_B - (L - r), xi - 1) with eta, rho as they
+ * are.  This is an affine change of variables, under which Newton's iterates
+ * are the same in exact arithmetic; in floating point it keeps the digits of
+ * small bridges (x_A = 1 - 1e-7 would hold only 9 digits of the cap height),
+ * and every x - xi becomes a short sum of small terms.  The Jacobian is
+ * returned with respect to Z (columns 1: -d/dx_A; 2-5: as in X).
+ */
+#include <math.h>
+#include <string.h>
+
+#include "model.h"
+#include "torus.h"
+
+#define NEWTON_DEFAULT_INCREMENTS 8
+
+/* torus_newton_system: see torus.h. */
+int torus_newton_system(const torus_setup *s, double V, const double Z[5], double f[5],
+                        double J[5][5])
+{
+    double hA = Z[0], hB = Z[1], e = Z[2], eta = Z[3], rho = Z[4];
+    double r = s->r;
+    if (!(hA > 0.0 && hA < 2.0 && hB > 0.0 && hB < 2.0 * r && rho > 0.0)) return -1;
+    double xA = 1.0 - hA, xi = 1.0 + e;
+    double p = hB - r; /* x_B - L */
+    double yA = sqrt(hA * (2.0 - hA)), yB = sqrt(hB * (2.0 * r - hB));
+    double uA = -hA - e, uB = s->d + hB - e; /* x - xi without cancellation */
+    if (!(fabs(uA) < rho && fabs(uB) < rho)) return -1;
+    double wA = sqrt((rho - uA) * (rho + uA)), wB = sqrt((rho - uB) * (rho + uB));
+    double asA = asin(uA / rho), asB = asin(uB / rho);
+    double GA = (eta * eta + rho * rho) * uA - uA * uA * uA / 3.0 - eta * uA * wA - eta * rho * rho * asA;
+    double GB = (eta * eta + rho * rho) * uB - uB * uB * uB / 3.0 - eta * uB * wB - eta * rho * rho * asB;
+    double capA = M_PI * hA * (3.0 * yA * yA + hA * hA) / 6.0;
+    double capB = M_PI * hB * (3.0 * yB * yB + hB * hB) / 6.0;
+
+    f[0] = uA * uA + (yA - eta) * (yA - eta) - rho * rho;
+    f[1] = uB * uB + (yB - eta) * (yB - eta) - rho * rho;
+    /* x_A xi - 1 = e - hA - hA e */
+    f[2] = s->sa * (e - hA - hA * e + yA * eta) - s->ca * (xA * eta - yA * xi);
+    f[3] = s->sb * (-p * uB + yB * (eta - yB)) + s->cb * (p * (eta - yB) + yB * uB);
+    f[4] = M_PI * (GB - GA) - capA - capB - V;
+    if (J == NULL) return 0;
+
+    /* derivatives in the paper's X, then d/dh_A = -d/dx_A (x_A = 1 - h_A) */
+    double dyA = -xA / yA, dyB = -p / yB; /* dy_A/dx_A, dy_B/dx_B */
+    memset(J, 0, 25 * sizeof J[0][0]);
+    J[0][0] = -(2.0 * uA + 2.0 * (yA - eta) * dyA);
+    J[0][2] = -2.0 * uA;
+    J[0][3] = -2.0 * (yA - eta);
+    J[0][4] = -2.0 * rho;
+    J[1][1] = 2.0 * uB + 2.0 * (yB - eta) * dyB;
+    J[1][2] = -2.0 * uB;
+    J[1][3] = -2.0 * (yB - eta);
+    J[1][4] = -2.0 * rho;
+    J[2][0] = -(s->sa * (xi + eta * dyA) - s->ca * (eta - xi * dyA));
+    J[2][2] = s->sa * xA + s->ca * yA;
+    J[2][3] = s->sa * yA - s->ca * xA;
+    J[3][1] = s->sb * (-uB - p + dyB * (eta - yB) - yB * dyB) +
+              s->cb * ((eta - yB) - p * dyB + dyB * uB + yB);
+    J[3][2] = s->sb * p - s->cb * yB;
+    J[3][3] = s->sb * yB + s->cb * p;
+    double eA = (eta - wA) * (eta - wA), eB = (eta - wB) * (eta - wB);
+    J[4][0] = -M_PI * (yA * yA - eA);
+    J[4][1] = M_PI * (eB - yB * yB);
+    J[4][2] = M_PI * (eA - eB);
+    J[4][3] = M_PI * ((2.0 * eta * uB - uB * wB - rho * rho * asB) -
+                      (2.0 * eta * uA - uA * wA - rho * rho * asA));
+    J[4][4] = M_PI * ((2.0 * rho * uB - 2.0 * eta * rho * asB) - (2.0 * rho * uA - 2.0 * eta * rho * asA));
+    return 0;
+}
+
+/* solve5: solve J dx = b in place by Gaussian elimination with partial
+ * pivoting (J and b are overwritten).  Returns 0, or -1 if J is singular. */
+static int solve5(double J[5][5], double b[5], double dx[5])
+{
+    for (int k = 0; k < 5; k++) {
+        int piv = k;
+        for (int i = k + 1; i < 5; i++)
+            if (fabs(J[i][k]) > fabs(J[piv][k])) piv = i;
+        if (!(fabs(J[piv][k]) > 0.0)) return -1;
+        if (piv != k) {
+            for (int j = 0; j < 5; j++) {
+                double t = J[k][j];
+                J[k][j] = J[piv][j];
+                J[piv][j] = t;
+            }
+            double t = b[k];
+            b[k] = b[piv];
+            b[piv] = t;
+        }
+        for (int i = k + 1; i < 5; i++) {
+            double fct = J[i][k] / J[k][k];
+            for (int j = k; j < 5; j++) J[i][j] -= fct * J[k][j];
+            b[i] -= fct * b[k];
+        }
+    }
+    for (int k = 4; k >= 0; k--) {
+        double acc = b[k];
+        for (int j = k + 1; j < 5; j++) acc -= J[k][j] * dx[j];
+        dx[k] = acc / J[k][k];
+    }
+    return 0;
+}
+
+/* scaled_norm: the max-norm of f with the rows scaled to be dimensionless
+ * (see the file comment); rho is the current meridian radius. */
+static double scaled_norm(const torus_setup *s, double V, double rho, const double f[5])
+{
+    double k[5] = {1.0 / (rho * rho), 1.0 / (rho * rho), 1.0 / rho, 1.0 / (s->r * rho), 1.0 / V};
+    double n = 0.0;
+    for (int i = 0; i < 5; i++) n = fmax(n, fabs(f[i] * k[i]));
+    return n;
+}
+
+/* newton: Newton-Raphson on f(X) = 0 for setup s from X (updated in place),
+ * with step halving when a full step leaves the domain or raises the
+ * residual.  Stops when the scaled residual is below tol; *iters is
+ * incremented per iteration.  Returns 0 on convergence, -1 otherwise; *res
+ * gets the final scaled residual. */
+static int newton(const torus_setup *s, double V, double X[5], double tol, int maxit, int *iters,
+                  double *res)
+{
+    double f[5], J[5][5], dx[5], Xt[5], ft[5];
+    if (torus_newton_system(s, V, X, f, J) != 0) return -1;
+    double norm = scaled_norm(s, V, X[4], f);
+    for (int it = 0; it < maxit; it++) {
+        *res = norm;
+        if (norm <= tol) return 0;
+        for (int i = 0; i < 5; i++) f[i] = -f[i];
+        if (solve5(J, f, dx) != 0) return -1;
+        double lam = 1.0, tnorm = HUGE_VAL;
+        for (int h = 0; h < 30; h++, lam *= 0.5) {
+            for (int i = 0; i < 5; i++) Xt[i] = X[i] + lam * dx[i];
+            if (torus_newton_system(s, V, Xt, ft, NULL) != 0) continue;
+            tnorm = scaled_norm(s, V, Xt[4], ft);
+            if (tnorm < norm || h == 29) break;
+        }
+        (*iters)++;
+        if (!isfinite(tnorm)) return -1;
+        /* no further progress: converged to the rounding floor */
+        if (!(tnorm < norm) && norm <= 1e3 * tol) return 0;
+        memcpy(X, Xt, sizeof Xt);
+        if (torus_newton_system(s, V, X, f, J) != 0) return -1;
+        norm = scaled_norm(s, V, X[4], f);
+    }
+    *res = norm;
+    return norm <= tol ? 0 : -1;
+}
+
+/* geom_from_x: the torus_geom of a Newton solution Z, for torus_force. */
+static void geom_from_x(const torus_setup *s, const double Z[5], torus_geom *g)
+{
+    double hA = Z[0], hB = Z[1], r = s->r;
+    g->xi = 1.0 + Z[2];
+    g->eta = Z[3];
+    g->rho = Z[4];
+    g->xA = 1.0 - hA;
+    g->xB = s->L - r + hB;
+    g->yA = sqrt(hA * (2.0 - hA));
+    g->yB = sqrt(hB * (2.0 * r - hB));
+    g->cpsi = g->xA;
+    g->spsi = g->yA;
+    g->cchi = 1.0 - hB / r;
+    g->schi = g->yB / r;
+    g->uA = -hA - Z[2];
+    g->uB = s->d + hB - Z[2];
+    g->wA = g->eta - g->yA;
+    g->wB = g->eta - g->yB;
+    g->neck = g->eta - g->rho;
+    torus_volume_from(s, g);
+}
+
+/* on_branch: 1 if X is the physical bridge: neck above the axis, contact
+ * points on the lower arc, the centre on the outer side of each contact
+ * normal (n . (Omega - P) > 0, i.e. the angle is theta, not theta + 180). */
+static int on_branch(const torus_setup *s, const double X[5])
+{
+    torus_geom g;
+    geom_from_x(s, X, &g);
+    double nmA = g.xA * (g.xi - g.xA) + g.yA * (g.eta - g.yA);
+    double nmB = (g.xB - s->L) * (g.xi - g.xB) + g.yB * (g.eta - g.yB);
+    return g.eta > g.rho && g.wA > 0.0 && g.wB > 0.0 && g.yA > 0.0 && g.yB > 0.0 && nmA > 0.0 &&
+           nmB > 0.0;
+}
+
+/* setup_at: the torus_setup of nc with the angles scaled by frac in [0, 1]. */
+static void setup_at(const pendular_ncase *nc, double frac, torus_setup *s)
+{
+    pendular_ncase c = *nc;
+    c.contact_angle_a *= frac;
+    c.contact_angle_b *= frac;
+    torus_setup_init(s, &c);
+}
+
+/* newton_solve: the model's solve (see model.h).  A warm start (the previous
+ * X in state[0..4], its gap in state[5]) is tried first, at the final angles
+ * directly; if Newton fails from it, the cold continuation runs. */
+static pendular_status newton_solve(const pendular_ncase *nc, const pendular_options *o,
+                                    double tol, const pendular_nresult *warm,
+                                    pendular_nresult *out, pendular_error *err)
+{
+    int N = o->increments > 0 ? o->increments : NEWTON_DEFAULT_INCREMENTS;
+    int maxit = o->max_iterations;
+    int iters = 0;
+    double X[5], res = 0.0;
+    torus_setup s;
+    torus_geom g;
+    setup_at(nc, 1.0, &s);
+
+    int done = 0;
+    if (warm && warm->state[4] > 0.0) {
+        memcpy(X, warm->state, sizeof X); /* h_B moves with B: unchanged */
+        done = newton(&s, nc->volume, X, tol, maxit, &iters, &res) == 0 && on_branch(&s, X);
+    }
+    if (!done) {
+        torus_setup s0;
+        int it0 = 0;
+        setup_at(nc, 0.0, &s0);
+        pendular_status st = torus_solve_volume(&s0, nc->volume, tol * 1e-2, maxit, 0.0, &g, &it0, err);
+        iters += it0;
+        if (st != PENDULAR_OK) return st;
+        X[0] = g.hA;
+        X[1] = g.hB;
+        X[2] = g.xi - 1.0;
+        X[3] = g.eta;
+        X[4] = g.rho;
+        int only0 = nc->contact_angle_a == 0.0 && nc->contact_angle_b == 0.0;
+        for (int k = only0 ? N : 1; k <= N; k++) {
+            torus_setup sk;
+            setup_at(nc, (double)k / N, &sk);
+            double tk = k == N ? tol : fmax(tol, 1e-8); /* intermediate steps: loose */
+            if (newton(&sk, nc->volume, X, tk, maxit, &iters, &res) != 0) {
+                /* is it the method, or does no bridge exist at these angles? */
+                int it1 = 0;
+                if (torus_solve_volume(&sk, nc->volume, tol, maxit, 0.0, &g, &it1, err) ==
+                    PENDULAR_ENOBRIDGE)
+                    return PENDULAR_ENOBRIDGE;
+                return pendular_fail(err, PENDULAR_EMAXITER, NULL,
+                                     "toroidal-newton: Newton did not converge at increment %d of %d "
+                                     "(scaled residual %.3g)",
+                                     k, N, res);
+            }
+            if (!on_branch(&sk, X))
+                return pendular_fail(err, PENDULAR_ENOBRIDGE, NULL,
+                                     "toroidal-newton: the continuation left the physical branch at "
+                                     "increment %d of %d (no bridge there)",
+                                     k, N);
+        }
+    }
+    geom_from_x(&s, X, &g);
+    torus_force(&s, &g, out);
+    out->iterations = iters;
+    out->residual = res;
+    memcpy(out->state, X, sizeof X);
+    out->state[5] = nc->separation;
+    return PENDULAR_OK;
+}
+
+/* The existence limit is a property of the equations, not of the method:
+ * the same as "toroidal" (the pinch of the same circle). */
+static pendular_status newton_limit(const pendular_ncase *nc, const pendular_options *o,
+                                    double tol, double *d_rup, pendular_error *err)
+{
+    return pendular_model_toroidal.limit(nc, o, tol, d_rup, err);
+}
+
+const pendular_model_type pendular_model_toroidal_newton = {
+    "toroidal-newton", 1e-12, newton_solve, newton_limit,
+};

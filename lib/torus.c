@@ -1,0 +1,258 @@
+/*
+ * torus.c — geometry, volume, force and the one-unknown volume solve of the
+ * toroidal bridge (see torus.h for the frame and the contracts).
+ *
+ * From rho alone: xi = xi0 + rho m / L and eta^2 - rho^2 = -A0 + 2 B0 rho -
+ * C0 rho^2 (PHYSICS.md, "One unknown is enough"), written here as
+ * (rho - rho1)(2 B0 - C0 (rho + rho1)) so that the neck radius stays exact
+ * near the pinch.  The contact point on A is the circle centre's direction
+ * turned back by beta, cos(beta) = (1 + rho cos(theta_a))/|Omega|, sin(beta) =
+ * rho sin(theta_a)/|Omega|, so no trigonometric function is needed; points
+ * relative to the centre come from the unit vector m = (cos(psi + theta_a),
+ * sin(psi + theta_a)) pointing from the contact point to the centre, never
+ * from differences of O(1) coordinates.
+ *
+ * Volume (eqs. 11-15), with u = x - xi and w = eta - y = sqrt(rho^2 - u^2):
+ *   V* / pi = [(eta^2 + rho^2) u - u^3/3 - eta u w - eta rho^2 asin(u/rho)]_A^B
+ *           - h_A^2 (3 - h_A)/3 - h_B^2 (3r - h_B)/3,
+ * the caps (eq. 12) written by their heights, h = y^2/(1 + cos), and the
+ * asin difference taken as the arc angle between the two centre directions.
+ */
+#include <float.h>
+#include <math.h>
+
+#include "model.h"
+#include "torus.h"
+
+/* torus_setup_init: see torus.h. */
+void torus_setup_init(torus_setup *s, const pendular_ncase *nc)
+{
+    double r = nc->radius_ratio, d = nc->separation;
+    s->r = r;
+    s->d = d;
+    s->L = 1.0 + d + r;
+    s->ta = nc->contact_angle_a * PENDULAR_DEG;
+    s->tb = nc->contact_angle_b * PENDULAR_DEG;
+    s->ca = cos(s->ta);
+    s->sa = sin(s->ta);
+    s->cb = cos(s->tb);
+    s->sb = sin(s->tb);
+    s->xi0 = (1.0 - r * r + s->L * s->L) / (2.0 * s->L);
+    s->m = s->ca - r * s->cb;
+    s->A0 = d * (d + 2.0 * r) * (1.0 + s->xi0) / (2.0 * s->L);
+    s->B0 = s->ca - s->xi0 * s->m / s->L;
+    s->C0 = s->m * s->m / (s->L * s->L);
+    s->rho1 = torus_rho_min(s);
+}
+
+/* torus_rho_min: see torus.h.  The smaller root of -A0 + 2 B0 rho - C0 rho^2,
+ * in the form that does not cancel. */
+double torus_rho_min(const torus_setup *s)
+{
+    if (s->A0 == 0.0) return 0.0;
+    double disc = s->B0 * s->B0 - s->A0 * s->C0;
+    if (s->B0 <= 0.0 || disc < 0.0) return -1.0;
+    return s->A0 / (s->B0 + sqrt(disc));
+}
+
+/* cap_height: 1 - c for a unit circle point (c, sn), without cancellation
+ * when c is near 1. */
+static double cap_height(double c, double sn)
+{
+    return c > 0.0 ? sn * sn / (1.0 + c) : 1.0 - c;
+}
+
+/* torus_volume_from: see torus.h. */
+double torus_volume_from(const torus_setup *s, torus_geom *g)
+{
+    double eta = g->eta, rho = g->rho, uA = g->uA, uB = g->uB;
+    g->hA = cap_height(g->cpsi, g->spsi);
+    g->hB = s->r * cap_height(g->cchi, g->schi);
+    /* centre directions m = (-u, w)/rho at A and B; arc = angle from A's to B's */
+    g->arc = atan2(-uA * g->wB + g->wA * uB, uA * uB + g->wA * g->wB);
+    double du = uB - uA;
+    double integral = (eta * eta + rho * rho) * du - du * (uB * uB + uA * uB + uA * uA) / 3.0 -
+                      eta * (uB * g->wB - uA * g->wA) - eta * rho * rho * g->arc;
+    double caps = g->hA * g->hA * (3.0 - g->hA) / 3.0 + g->hB * g->hB * (3.0 * s->r - g->hB) / 3.0;
+    g->volume = M_PI * (integral - caps);
+    return g->volume;
+}
+
+/* torus_geometry: see torus.h. */
+int torus_geometry(const torus_setup *s, double delta, torus_geom *g)
+{
+    double rho = s->rho1 + delta;
+    double q = delta * (2.0 * s->B0 - s->C0 * (rho + s->rho1)); /* eta^2 - rho^2 */
+    if (!(q >= 0.0) || !(rho > 0.0)) return -1;
+    g->rho = rho;
+    g->eta = sqrt(rho * rho + q);
+    g->neck = q / (g->eta + rho);
+    g->xi = s->xi0 + rho * s->m / s->L;
+
+    double a2 = 1.0 + rho * rho + 2.0 * rho * s->ca;
+    double pa = 1.0 + rho * s->ca, qa = rho * s->sa;
+    g->cpsi = (pa * g->xi + qa * g->eta) / a2;
+    g->spsi = (pa * g->eta - qa * g->xi) / a2;
+
+    double xib = s->L - g->xi; /* centre's abscissa seen from B, mirrored */
+    double b2 = s->r * s->r + rho * rho + 2.0 * s->r * rho * s->cb;
+    double pb = s->r + rho * s->cb, qb = rho * s->sb;
+    g->cchi = (pb * xib + qb * g->eta) / b2;
+    g->schi = (pb * g->eta - qb * xib) / b2;
+
+    g->xA = g->cpsi;
+    g->yA = g->spsi;
+    g->xB = s->L - s->r * g->cchi;
+    g->yB = s->r * g->schi;
+    g->uA = -rho * (g->cpsi * s->ca - g->spsi * s->sa);
+    g->wA = rho * (g->spsi * s->ca + g->cpsi * s->sa);
+    g->uB = rho * (g->cchi * s->cb - g->schi * s->sb);
+    g->wB = rho * (g->schi * s->cb + g->cchi * s->sb);
+
+    if (!(g->spsi > 0.0 && g->schi > 0.0 && g->wA > 0.0 && g->wB > 0.0 && g->uB > g->uA))
+        return -1;
+    double v = torus_volume_from(s, g);
+    return isfinite(v) && v > 0.0 ? 0 : -1;
+}
+
+/* torus_force: see torus.h. */
+void torus_force(const torus_setup *s, const torus_geom *g, pendular_nresult *out)
+{
+    double rho = g->rho, n = g->neck;
+    double P = 1.0 / n - 1.0 / rho; /* (p_liquid - p_gas) R / sigma at the gorge */
+    double y, cphi;
+    if (g->uA > 0.0) { /* the circle's neck lies inside sphere A: take contact line A */
+        y = g->yA;
+        cphi = g->wA / rho;
+    } else if (g->uB < 0.0) { /* ... inside sphere B: take contact line B */
+        y = g->yB;
+        cphi = g->wB / rho;
+    } else {
+        y = n;
+        cphi = 1.0;
+    }
+    out->force_tension = 2.0 * y * cphi;
+    out->force_pressure = (y == n) ? n * n / rho - n : -P * y * y;
+    out->force = out->force_tension + out->force_pressure;
+    out->pressure = P;
+    out->filling_angle_a = atan2(g->spsi, g->cpsi) / PENDULAR_DEG;
+    out->filling_angle_b = atan2(g->schi, g->cchi) / PENDULAR_DEG;
+    out->neck_radius = n;
+    out->meridian_radius = rho;
+    out->centre_x = g->xi;
+    out->centre_y = g->eta;
+    (void)s;
+}
+
+/* volume_gap: ln V*(rho1 + e^t) - ln V, or +HUGE_VAL where no valid bridge
+ * of that rho exists (beyond the largest toroidal bridge). */
+static double volume_gap(const torus_setup *s, double t, double lnV, torus_geom *g)
+{
+    if (torus_geometry(s, exp(t), g) != 0) return HUGE_VAL;
+    return log(g->volume) - lnV;
+}
+
+/* torus_solve_volume: see torus.h.  Bracket by stepping in t with a slope-2
+ * extrapolation (V ~ rho^2 for small touching bridges), then Brent's method
+ * (inverse quadratic interpolation / secant / bisection) on the bracket. */
+pendular_status torus_solve_volume(const torus_setup *s, double V, double tol, int maxit,
+                                   double rho_guess, torus_geom *g, int *iters,
+                                   pendular_error *err)
+{
+    const double t_max = log(1e4);
+    double lnV = log(V);
+    int n = 0;
+    *iters = 0;
+    if (s->rho1 < 0.0)
+        return pendular_fail(err, PENDULAR_ENOBRIDGE, "separation",
+                             "no toroidal bridge exists at this separation for these contact angles");
+    if (s->rho1 > 0.0) { /* a gap: the pinched bridge has the smallest volume */
+        if (torus_geometry(s, 0.0, g) != 0 || !(g->volume < V))
+            return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
+                                 "the volume is below the smallest toroidal bridge at this separation "
+                                 "(beyond the model's existence limit)");
+        n++;
+    }
+    double delta0 = rho_guess - s->rho1;
+    if (!(delta0 > 0.0)) delta0 = sqrt(V / (2.0 * M_PI)) + 0.25 * s->rho1;
+    double a = log(delta0), fa = volume_gap(s, a, lnV, g);
+    n++;
+    /* find b with fb of the other sign */
+    double b = a, fb = fa;
+    while (fa * fb > 0.0 || fb == fa) {
+        if (n >= maxit)
+            return pendular_fail(err, PENDULAR_EMAXITER, NULL,
+                                 "toroidal: no bracket for the volume within %d evaluations", maxit);
+        a = b;
+        fa = fb;
+        if (fa < 0.0) {
+            if (a >= t_max)
+                return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
+                                     "the volume is too large for a toroidal bridge at this separation");
+            b = fmin(t_max, a + fmin(20.0, fmax(0.5, 0.6 - fa / 2.0)));
+        } else {
+            if (a < -700.0)
+                return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
+                                     "the volume is below the smallest toroidal bridge at this separation");
+            double step = isfinite(fa) ? fmin(20.0, fmax(0.5, 0.6 + fa / 2.0)) : 2.0;
+            b = a - step;
+        }
+        fb = volume_gap(s, b, lnV, g);
+        n++;
+        if (fb == 0.0) break;
+    }
+    /* Brent on [a, b]: b is the best estimate, c the opposite end */
+    double c = a, fc = fa, dstep = b - a, e = dstep;
+    for (;;) {
+        if ((fb > 0.0) == (fc > 0.0)) {
+            c = a;
+            fc = fa;
+            dstep = e = b - a;
+        }
+        if (fabs(fc) < fabs(fb)) {
+            a = b; b = c; c = a;
+            fa = fb; fb = fc; fc = fa;
+        }
+        double tol1 = 2.0 * DBL_EPSILON * fabs(b) + 0.5 * tol;
+        double xm = 0.5 * (c - b);
+        if (fabs(xm) <= tol1 || fb == 0.0) break;
+        if (n >= maxit)
+            return pendular_fail(err, PENDULAR_EMAXITER, NULL,
+                                 "toroidal: volume equation not converged in %d evaluations", maxit);
+        if (fabs(e) >= tol1 && fabs(fa) > fabs(fb) && isfinite(fa) && isfinite(fc)) {
+            double sr = fb / fa, p, q;
+            if (a == c) {
+                p = 2.0 * xm * sr;
+                q = 1.0 - sr;
+            } else {
+                double qq = fa / fc, rr = fb / fc;
+                p = sr * (2.0 * xm * qq * (qq - rr) - (b - a) * (rr - 1.0));
+                q = (qq - 1.0) * (rr - 1.0) * (sr - 1.0);
+            }
+            if (p > 0.0) q = -q; else p = -p;
+            if (2.0 * p < fmin(3.0 * xm * q - fabs(tol1 * q), fabs(e * q))) {
+                e = dstep;
+                dstep = p / q;
+            } else {
+                dstep = xm;
+                e = dstep;
+            }
+        } else {
+            dstep = xm;
+            e = dstep;
+        }
+        a = b;
+        fa = fb;
+        b += fabs(dstep) > tol1 ? dstep : copysign(tol1, xm);
+        fb = volume_gap(s, b, lnV, g);
+        n++;
+    }
+    *iters = n;
+    /* a root at the edge of the valid region is no root: V* exceeds the
+       largest toroidal bridge (the contact line would pass the apex of the
+       meniscus or the sphere's pole) */
+    if (torus_geometry(s, exp(b), g) != 0 || !(fabs(g->volume / V - 1.0) <= 1e-8))
+        return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
+                             "the volume is too large for a toroidal bridge at this separation");
+    return PENDULAR_OK;
+}
