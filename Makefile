@@ -51,7 +51,7 @@ $(B)/libpendulard.a: $(SRV_OBJ)
 	rm -f $@ && ar rcs $@ $^
 
 $(B)/pendular: $(B)/obj/lib/cli/main.o $(B)/libpendular.a
-	$(CC) $(CFLAGS) $^ -o $@ $(LDFLAGS) -lm
+	$(CC) $(CFLAGS) $^ -o $@ $(LDFLAGS) -ljansson -lm
 
 $(B)/pendulard: $(B)/obj/server/main.o $(SRV_LIB) $(B)/libpendular.a
 	$(CC) $(CFLAGS) $^ -o $@ $(LDFLAGS) $(SRV_LIBS) -lm

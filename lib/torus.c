@@ -189,7 +189,7 @@ pendular_status torus_solve_volume(const torus_setup *s, double V, double tol, i
             if (a >= t_max)
                 return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
                                      "the volume is too large for a toroidal bridge at this separation");
-            b = fmin(t_max, a + fmin(20.0, fmax(0.5, 0.6 - fa / 2.0)));
+            b = fmin(t_max, a + fmin(3.0, fmax(0.5, 0.6 - fa / 2.0)));
         } else {
             if (a < -700.0)
                 return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",

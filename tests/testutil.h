@@ -16,6 +16,10 @@
 #include <string.h>
 #include <cmocka.h>
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 /* rel_diff: |a - b| / max(|a|, |b|), 0 when both are 0. */
 static inline double rel_diff(double a, double b)
 {

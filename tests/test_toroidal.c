@@ -1,0 +1,340 @@
+/*
+ * test_toroidal.c — the toroidal model against independent numbers: the
+ * Derjaguin limit, symmetry and scale invariance, PHYSICS.md's reference
+ * values and existence limits, the erratum in the paper's f4, the analytic
+ * Jacobian against central differences, the two methods against each other
+ * on a grid, the seed paper's section 5 claims, and Rabinovich 2005's
+ * measurements (the paper's Fig. 3).
+ */
+#include "testutil.h"
+
+#include "pendular.h"
+#include "torus.h"
+
+static const char *const methods[] = {"toroidal", "toroidal-newton"};
+
+/* nsolve: solve a normalised case with model, asserting success. */
+static pendular_nresult nsolve(const char *model, double r, double d, double V, double ta, double tb)
+{
+    pendular_ncase nc = {r, d, V, ta, tb};
+    pendular_options o = pendular_options_default();
+    pendular_nresult nr;
+    pendular_error e;
+    o.model = model;
+    o.rupture = "model";
+    pendular_status st = pendular_solve(&nc, &o, NULL, &nr, &e);
+    if (st != PENDULAR_OK)
+        fail_msg("%s r=%g d=%g V=%g ta=%g tb=%g: %s", model, r, d, V, ta, tb, e.message);
+    return nr;
+}
+
+/* d = 0, V* -> 0: F* -> 4 r cos(theta) / (1 + r), approached monotonically
+ * with an error that shrinks like V*^(1/4) (the filling angle's order), and
+ * PHYSICS.md's value at V* = 1e-12 for r = 0.5, theta = 30 deg. */
+static void test_derjaguin_limit(void **state)
+{
+    (void)state;
+    const double rs[] = {0.1, 0.5, 0.8, 1.0}, ths[] = {0.0, 30.0, 60.0};
+    for (size_t m = 0; m < 2; m++)
+        for (size_t i = 0; i < 4; i++)
+            for (size_t j = 0; j < 3; j++) {
+                double lim = 4.0 * rs[i] * cos(ths[j] * M_PI / 180.0) / (1.0 + rs[i]);
+                double prev = HUGE_VAL, ratio = 0;
+                for (double V = 1e-6; V >= 0.9e-15; V *= 1e-3) {
+                    double err = fabs(nsolve(methods[m], rs[i], 0.0, V, ths[j], ths[j]).force / lim - 1.0);
+                    assert_true(err < prev);
+                    ratio = err / prev;
+                    prev = err;
+                }
+                assert_true(prev < 1e-3);
+                assert_true(ratio > 0.15 && ratio < 0.2); /* 1e-3^(1/4) = 0.178 */
+            }
+    assert_rel(nsolve("toroidal", 0.5, 0.0, 1e-12, 30, 30).force, 1.15389, 5e-6);
+}
+
+/* r = 1 and equal angles: the bridge is symmetric, xi = L/2 and psi = chi. */
+static void test_equal_spheres_symmetric(void **state)
+{
+    (void)state;
+    for (size_t m = 0; m < 2; m++)
+        for (double d = 0.0; d < 0.1; d += 0.0337) {
+            pendular_nresult nr = nsolve(methods[m], 1.0, d, 2.385e-3, 27.5, 27.5);
+            assert_rel(nr.centre_x, (2.0 + d) / 2.0, 1e-12);
+            assert_rel(nr.filling_angle_a, nr.filling_angle_b, 1e-10);
+        }
+}
+
+/* Swapping the spheres with their angles changes nothing but the labels;
+ * the same normalised case at R_max = 1 um and 1 m gives the same F*. */
+static void test_swap_and_scale(void **state)
+{
+    (void)state;
+    pendular_case c = {35e-6, 19e-6, 0.1e-6, 1.2e-18, 10.0, 35.0, 27.5e-3}, s = c;
+    s.radius_a = c.radius_b;
+    s.radius_b = c.radius_a;
+    s.contact_angle_a = c.contact_angle_b;
+    s.contact_angle_b = c.contact_angle_a;
+    for (size_t m = 0; m < 2; m++) {
+        pendular_options o = pendular_options_default();
+        pendular_result a, b;
+        o.model = methods[m];
+        assert_int_equal(pendular_force(&c, &o, &a), PENDULAR_OK);
+        assert_int_equal(pendular_force(&s, &o, &b), PENDULAR_OK);
+        assert_true(a.force == b.force);
+        assert_true(a.filling_angle_a == b.filling_angle_b);
+        assert_true(a.filling_angle_b == b.filling_angle_a);
+        assert_rel(a.centre_x, (c.radius_a + c.radius_b + c.separation) - b.centre_x, 1e-12);
+        assert_true(a.filling_angle_a != a.filling_angle_b);
+        /* scale: R_max = 1 um and 1 m */
+        double k1 = 1e-6 / c.radius_a, k2 = 1.0 / c.radius_a;
+        pendular_case u = {c.radius_a * k1, c.radius_b * k1, c.separation * k1,
+                           c.volume * k1 * k1 * k1, 10.0, 35.0, 0.072};
+        pendular_case w = {c.radius_a * k2, c.radius_b * k2, c.separation * k2,
+                           c.volume * k2 * k2 * k2, 10.0, 35.0, 0.02};
+        assert_int_equal(pendular_force(&u, &o, &a), PENDULAR_OK);
+        assert_int_equal(pendular_force(&w, &o, &b), PENDULAR_OK);
+        assert_rel(a.force_normalised, b.force_normalised, 1e-12);
+        assert_rel(a.force, M_PI * 1e-6 * 0.072 * a.force_normalised, 1e-15);
+        assert_rel(b.force, M_PI * 1.0 * 0.02 * b.force_normalised, 1e-15);
+    }
+}
+
+/* PHYSICS.md: toroidal F* = 0.947681 at r = 0.667, theta = 20, d = 0.01,
+ * V* = 1e-3; existence limits 0.250, 0.276, 0.345 at 0, 20, 40 degrees;
+ * Lian's distances 0.100, 0.117, 0.135. */
+static void test_physics_reference(void **state)
+{
+    (void)state;
+    for (size_t m = 0; m < 2; m++)
+        assert_rel(nsolve(methods[m], 0.667, 0.01, 1e-3, 20, 20).force, 0.947681, 1e-6);
+    const double th[] = {0, 20, 40}, exist[] = {0.250, 0.276, 0.345}, lian[] = {0.100, 0.117, 0.135};
+    for (int i = 0; i < 3; i++) {
+        pendular_ncase nc = {0.667, 0, 1e-3, th[i], th[i]};
+        pendular_options o = pendular_options_default();
+        double d;
+        assert_int_equal(pendular_rupture_distance(&nc, &o, &d, NULL), PENDULAR_OK);
+        assert_true(fabs(d - lian[i]) < 6e-4);
+        o.rupture = "model";
+        assert_int_equal(pendular_rupture_distance(&nc, &o, &d, NULL), PENDULAR_OK);
+        assert_true(fabs(d - exist[i]) < 6e-4);
+        /* just inside the limit a bridge exists, just outside none */
+        nc.separation = d * (1 - 1e-9);
+        pendular_nresult nr;
+        o.rupture = "model";
+        assert_int_equal(pendular_solve(&nc, &o, NULL, &nr, NULL), PENDULAR_OK);
+        assert_true(nr.neck_radius > 0 && nr.neck_radius < 1e-3);
+        nc.separation = d * (1 + 1e-9);
+        assert_int_equal(pendular_solve(&nc, &o, NULL, &nr, NULL), PENDULAR_OK);
+        assert_true(nr.ruptured && nr.force == 0.0);
+    }
+}
+
+/* The erratum: at the converged bridge of PHYSICS.md's case our five
+ * residuals vanish, while the printed Appendix-1 f4 is about 2.2e-2. */
+static void test_printed_f4_is_wrong(void **state)
+{
+    (void)state;
+    pendular_ncase nc = {0.667, 0.01, 1e-3, 20, 20};
+    pendular_options o = pendular_options_default();
+    pendular_nresult nr;
+    o.model = "toroidal-newton";
+    assert_int_equal(pendular_solve(&nc, &o, NULL, &nr, NULL), PENDULAR_OK);
+    torus_setup s;
+    torus_setup_init(&s, &nc);
+    double f[5];
+    assert_int_equal(torus_newton_system(&s, nc.volume, nr.state, f, NULL), 0);
+    for (int i = 0; i < 4; i++) assert_true(fabs(f[i]) < 1e-14);
+    assert_true(fabs(f[4]) < 1e-14 * nc.volume * 10);
+    double xB = s.L - s.r + nr.state[1], yB = sqrt(nr.state[1] * (2 * s.r - nr.state[1]));
+    double xi = 1 + nr.state[2], eta = nr.state[3], c = s.ca, sn = s.sa, L = s.L;
+    double f4_printed = (sn * L + sn * xi + c * eta) * xB + (c * L - c * xi + sn * eta) * yB -
+                        L * (sn * xi + c * eta) - sn;
+    assert_true(fabs(fabs(f4_printed) - 2.2e-2) < 0.2e-2);
+}
+
+/* Every entry of the analytic Jacobian against central differences, at
+ * solved bridges and at perturbed (off-solution) points, unequal angles. */
+static void test_jacobian_matches_finite_differences(void **state)
+{
+    (void)state;
+    const double cases[][5] = {{0.667, 0.01, 1e-3, 20, 20},  {0.5, 0.0, 1e-4, 5, 55},
+                               {1.0, 0.05, 1e-2, 40, 0},     {0.2, 0.003, 2.5e-5, 70, 30},
+                               {0.9, 0.02, 3e-4, 85, 85}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        pendular_ncase nc = {cases[k][0], cases[k][1], cases[k][2], cases[k][3], cases[k][4]};
+        pendular_nresult nr = nsolve("toroidal-newton", nc.radius_ratio, nc.separation, nc.volume,
+                                     nc.contact_angle_a, nc.contact_angle_b);
+        torus_setup s;
+        torus_setup_init(&s, &nc);
+        for (int pert = 0; pert < 2; pert++) {
+            double Z[5], f[5], J[5][5];
+            for (int i = 0; i < 5; i++) Z[i] = nr.state[i] * (1.0 + pert * 0.01 * (i % 2 ? 1 : -1));
+            assert_int_equal(torus_newton_system(&s, nc.volume, Z, f, J), 0);
+            for (int b = 0; b < 5; b++) {
+                double h = 1e-6 * fabs(Z[b]), Zp[5], Zm[5], fp[5], fm[5];
+                memcpy(Zp, Z, sizeof Z);
+                memcpy(Zm, Z, sizeof Z);
+                Zp[b] += h;
+                Zm[b] -= h;
+                assert_int_equal(torus_newton_system(&s, nc.volume, Zp, fp, NULL), 0);
+                assert_int_equal(torus_newton_system(&s, nc.volume, Zm, fm, NULL), 0);
+                for (int a = 0; a < 5; a++) {
+                    double fd = (fp[a] - fm[a]) / (2 * h);
+                    double scale = 0;
+                    for (int j = 0; j < 5; j++) scale = fmax(scale, fabs(J[a][j] * Z[j]));
+                    if (fabs(fd - J[a][b]) * fabs(Z[b]) > 1e-6 * scale)
+                        fail_msg("case %zu pert %d: J[%d][%d] = %.10g, central difference %.10g", k,
+                                 pert, a, b, J[a][b], fd);
+                }
+            }
+        }
+    }
+}
+
+/* The two methods agree to 1e-10 in F* wherever both converge, on a grid of
+ * radius ratios, unequal angles, volumes and gaps.  The reduced method
+ * either solves or reports that no toroidal bridge exists (large volumes on
+ * small spheres, or large angles whose meniscus would have to be convex);
+ * Newton agrees with it about which. */
+static void test_methods_agree_on_grid(void **state)
+{
+    (void)state;
+    const double rs[] = {0.1, 0.3, 0.5, 0.667, 1.0}, ths[] = {0, 20, 45, 70};
+    const double Vs[] = {1e-9, 1e-6, 1e-4, 1e-3, 1e-2}, fr[] = {0, 0.25, 0.5, 0.9};
+    int both = 0, total = 0, nobridge = 0;
+    double worst = 0;
+    for (size_t i = 0; i < 5; i++)
+        for (size_t a = 0; a < 4; a++)
+            for (size_t b = 0; b < 4; b++)
+                for (size_t v = 0; v < 5; v++)
+                    for (size_t k = 0; k < 4; k++) {
+                        pendular_ncase nc = {rs[i], 0, Vs[v], ths[a], ths[b]};
+                        pendular_options o = pendular_options_default();
+                        double d;
+                        assert_int_equal(pendular_rupture_distance(&nc, &o, &d, NULL), 0);
+                        nc.separation = fr[k] * d;
+                        pendular_nresult x, y;
+                        pendular_error e;
+                        total++;
+                        pendular_status sx = pendular_solve(&nc, &o, NULL, &x, &e);
+                        o.model = "toroidal-newton";
+                        pendular_status sy = pendular_solve(&nc, &o, NULL, &y, &e);
+                        if (sx == PENDULAR_ENOBRIDGE) {
+                            nobridge++;
+                            assert_int_not_equal(sy, PENDULAR_OK);
+                            continue;
+                        }
+                        if (sx != PENDULAR_OK)
+                            fail_msg("toroidal failed at r=%g ta=%g tb=%g V=%g d=%g: status %d",
+                                     rs[i], ths[a], ths[b], Vs[v], nc.separation, sx);
+                        if (sy != PENDULAR_OK) continue;
+                        both++;
+                        worst = fmax(worst, rel_diff(x.force, y.force));
+                        if (rel_diff(x.force, y.force) > 1e-10)
+                            fail_msg("r=%g ta=%g tb=%g V=%g d=%g: %.15g vs %.15g", rs[i], ths[a],
+                                     ths[b], Vs[v], nc.separation, x.force, y.force);
+                    }
+    print_message("methods agree: %d of %d cases solved by both (%d have no toroidal bridge), "
+                  "worst |dF/F| = %.3g\n",
+                  both, total, nobridge, worst);
+    assert_true(both >= (total - nobridge) * 95 / 100);
+    assert_true(nobridge < total / 10);
+}
+
+/* Section 5 (R_A = 2.381 mm, R_B = 1.588 mm, sigma = 2.06e-5 N/mm, V =
+ * 1.32e-2 mm^3): force falls with theta at small gaps and the effect shrinks
+ * toward rupture; force rises with r; and the claim that F(r=1, 0 deg) is
+ * more than four times F(r=1, 40 deg) at very small separation is false:
+ * the model gives a ratio of about 1.34 (close to cos 0 / cos 40 = 1.31). */
+static void test_section5_parametric(void **state)
+{
+    (void)state;
+    pendular_case c = {2.381e-3, 1.588e-3, 0, 1.32e-11, 0, 0, 2.06e-2};
+    const double ths[] = {0, 10, 20, 30, 40};
+    double drup0 = cbrt(c.volume); /* Lian at theta = 0: the shortest */
+    double prev_effect = HUGE_VAL;
+    for (double d = 0; d <= 0.5 * drup0; d += 0.05 * drup0) {
+        double prev = HUGE_VAL, F0 = 0, F40 = 0;
+        c.separation = d;
+        for (int j = 0; j < 5; j++) {
+            pendular_result r;
+            c.contact_angle_a = c.contact_angle_b = ths[j];
+            assert_int_equal(pendular_force(&c, NULL, &r), PENDULAR_OK);
+            assert_true(r.force < prev);
+            prev = r.force;
+            if (j == 0) F0 = r.force;
+            if (j == 4) F40 = r.force;
+        }
+        double effect = (F0 - F40) / F0;
+        assert_true(effect < prev_effect);
+        prev_effect = effect;
+    }
+    /* V* = 1e-4 and 1e-3, theta 0 and 40, r = 1/2, 2/3, 1 (normalised) */
+    const double Vs[] = {1e-4, 1e-3}, rs[] = {0.5, 2.0 / 3.0, 1.0};
+    for (int v = 0; v < 2; v++)
+        for (int t = 0; t < 2; t++) {
+            double prev = 0;
+            for (int i = 0; i < 3; i++) {
+                double F = nsolve("toroidal", rs[i], 0.002, Vs[v], 40.0 * t, 40.0 * t).force;
+                assert_true(F > prev);
+                prev = F;
+            }
+        }
+    double ratio = nsolve("toroidal", 1.0, 1e-4, 1e-3, 0, 0).force /
+                   nsolve("toroidal", 1.0, 1e-4, 1e-3, 40, 40).force;
+    assert_true(ratio > 1.3 && ratio < 1.4);
+    assert_false(ratio > 4.0);
+}
+
+/* Rabinovich et al. 2005 (the paper's Fig. 3): R_B = 19 um, theta = 10 deg,
+ * sigma = 27.5 mN/m.  RMS relative deviation below 0.8 D_rup.  Bounds: the
+ * surface tension alone is uncertain by ~10 % (the paper: Rabinovich fitted
+ * 24-28 mN/m), digitising adds a few %, the toroidal approximation is ~2 %
+ * low (PHYSICS.md), so 12 % for cases 2 and 3; case 1 (the smallest bridge)
+ * falls 20-38 % below the data beyond 0.4 D_rup, where the digitised forces
+ * are smallest, so its bound is 25 %.  Measured: 0.219, 0.084, 0.098. */
+static void test_rabinovich2005(void **state)
+{
+    (void)state;
+    const double RA[] = {35e-6, 32.5e-6, 27.5e-6}, V[] = {0.2e-18, 1.2e-18, 3.6e-18};
+    const double bound[] = {0.25, 0.12, 0.12};
+    for (int k = 0; k < 3; k++) {
+        char p[256], name[64];
+        double x[256], y[256], s2 = 0;
+        int used = 0;
+        snprintf(name, sizeof name, "rabinovich2005_case%d.csv", k + 1);
+        int n = read_xy(data_path(name, p, sizeof p), x, y, 256);
+        assert_true(n > 10);
+        pendular_case c = {RA[k], 19e-6, 0, V[k], 10, 10, 27.5e-3};
+        for (int i = 0; i < n; i++) {
+            pendular_result r;
+            c.separation = x[i] * 1e-6;
+            assert_int_equal(pendular_force(&c, NULL, &r), PENDULAR_OK);
+            if (c.separation > 0.8 * r.rupture_distance) continue;
+            double rel = r.force * 1e6 / y[i] - 1.0;
+            s2 += rel * rel;
+            used++;
+        }
+        double rms = sqrt(s2 / used);
+        print_message("rabinovich2005 case %d: %d points below 0.8 D_rup, RMS deviation %.3f\n",
+                      k + 1, used, rms);
+        assert_true(used >= 10);
+        assert_true(rms < bound[k]);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_derjaguin_limit),
+        cmocka_unit_test(test_equal_spheres_symmetric),
+        cmocka_unit_test(test_swap_and_scale),
+        cmocka_unit_test(test_physics_reference),
+        cmocka_unit_test(test_printed_f4_is_wrong),
+        cmocka_unit_test(test_jacobian_matches_finite_differences),
+        cmocka_unit_test(test_methods_agree_on_grid),
+        cmocka_unit_test(test_section5_parametric),
+        cmocka_unit_test(test_rabinovich2005),
+    };
+    return cmocka_run_group_tests_name("toroidal", tests, NULL, NULL);
+}
