@@ -22,6 +22,8 @@ LIB_SRC    := $(wildcard lib/*.c)
 LIB_OBJ    := $(LIB_SRC:%.c=$(B)/obj/%.o)
 SRV_SRC    := $(filter-out server/main.c,$(wildcard server/*.c))
 SRV_OBJ    := $(SRV_SRC:%.c=$(B)/obj/%.o)
+# The daemon embeds api/openapi.json (server/embed.sh writes the C array).
+SRV_OBJ    += $(B)/obj/$(B)/gen/openapi_spec.o
 TEST_SRC   := $(wildcard tests/test_*.c)
 TEST_BIN   := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 BENCH_SRC  := $(wildcard tests/bench/*.c)
@@ -53,10 +55,14 @@ $(B)/libpendulard.a: $(SRV_OBJ)
 $(B)/pendular: $(B)/obj/lib/cli/main.o $(B)/libpendular.a
 	$(CC) $(CFLAGS) $^ -o $@ $(LDFLAGS) -ljansson -lm
 
+$(B)/gen/openapi_spec.c: api/openapi.json server/embed.sh
+	@mkdir -p $(dir $@)
+	sh server/embed.sh api/openapi.json pd_openapi_json > $@
+
 $(B)/pendulard: $(B)/obj/server/main.o $(SRV_LIB) $(B)/libpendular.a
 	$(CC) $(CFLAGS) $^ -o $@ $(LDFLAGS) $(SRV_LIBS) -lm
 
-$(B)/tests/%: tests/%.c tests/testutil.h $(SRV_LIB) $(B)/libpendular.a
+$(B)/tests/%: tests/%.c $(wildcard tests/*.h) $(SRV_LIB) $(B)/libpendular.a
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $< $(SRV_LIB) $(B)/libpendular.a -o $@ $(LDFLAGS) $(TEST_LIBS) -lm
 

@@ -1,0 +1,277 @@
+/*
+ * http.c — libmicrohttpd glue.
+ *
+ * The daemon runs MHD's internal polling thread with a thread pool (epoll or
+ * poll, whichever MHD picks), a connection timeout and a connection limit.
+ * Per-request state lives in *req_cls: allocated on the first callback
+ * (headers only), the body appended on the upload calls under a hard cap
+ * (PD_MAX_BODY; beyond it the rest is read and dropped, up to DISCARD_MAX,
+ * then the connection is cut), the reply built and queued on the final call,
+ * and the state logged, counted and freed in the completion callback, which
+ * is the only place that also runs when a client aborts.
+ *
+ * Shutdown: MHD_quiesce_daemon closes the listening socket to new clients;
+ * replies get "Connection: close"; we wait for the in-flight counter to reach
+ * zero (bounded), then MHD_stop_daemon joins the workers.
+ */
+#include <arpa/inet.h>
+#include <microhttpd.h>
+#include <netinet/in.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "errors.h"
+#include "http.h"
+#include "metrics.h"
+#include "routes.h"
+
+#define DISCARD_MAX (16u * 1024u * 1024u) /* bytes read and dropped after 413 */
+
+struct pd_http {
+    pd_http_config cfg;
+    struct MHD_Daemon *d;
+    unsigned port;
+    atomic_int in_flight;
+    atomic_int closing;
+};
+
+typedef struct {
+    pd_http *h;
+    uint64_t t0;
+    const pd_route *route;
+    const char *allow;
+    int endpoint;
+    char *body;
+    size_t len, cap;
+    size_t dropped;   /* body bytes over the cap */
+    unsigned status;  /* queued status (0: none yet) */
+    int cache;        /* -1 none, 0 miss, 1 hit */
+    char method[12];
+    char path[96];
+} req_state;
+
+/* pd_now_ns: see pendulard.h. */
+uint64_t pd_now_ns(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (uint64_t)t.tv_sec * 1000000000u + (uint64_t)t.tv_nsec;
+}
+
+/* queue_reply: hand rep to MHD (which takes the body) with its headers.
+ * Returns MHD's verdict. */
+static enum MHD_Result queue_reply(pd_http *h, struct MHD_Connection *conn, req_state *st,
+                                   pd_reply *rep)
+{
+    struct MHD_Response *r = MHD_create_response_from_buffer(
+        rep->body_len, rep->body ? rep->body : (void *)"", rep->body ? MHD_RESPMEM_MUST_FREE
+                                                                      : MHD_RESPMEM_PERSISTENT);
+    if (!r) {
+        free(rep->body);
+        return MHD_NO;
+    }
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE,
+                            rep->content_type ? rep->content_type : "application/json");
+    if (rep->allow) MHD_add_response_header(r, MHD_HTTP_HEADER_ALLOW, rep->allow);
+    if (rep->cache >= 0) MHD_add_response_header(r, "X-Cache", rep->cache ? "hit" : "miss");
+    if (atomic_load(&h->closing))
+        MHD_add_response_header(r, MHD_HTTP_HEADER_CONNECTION, "close");
+    st->status = rep->status;
+    st->cache = rep->cache;
+    enum MHD_Result ret = MHD_queue_response(conn, rep->status, r);
+    MHD_destroy_response(r);
+    return ret;
+}
+
+/* error_reply: queue an error built with pd_reply_error. */
+static enum MHD_Result error_reply(pd_http *h, struct MHD_Connection *conn, req_state *st,
+                                   unsigned status, const char *code, const char *allow,
+                                   const char *msg)
+{
+    pd_reply rep = {0, NULL, 0, NULL, allow, -1};
+    pd_reply_error(&rep, status, code, NULL, "%s", msg);
+    return queue_reply(h, conn, st, &rep);
+}
+
+/* begin: the first callback of a request: state, route, early 413. */
+static enum MHD_Result begin(pd_http *h, struct MHD_Connection *conn, const char *url,
+                             const char *method, void **req_cls)
+{
+    req_state *st = calloc(1, sizeof *st);
+    if (!st) return MHD_NO;
+    st->h = h;
+    st->t0 = pd_now_ns();
+    st->cache = -1;
+    snprintf(st->method, sizeof st->method, "%s", method);
+    snprintf(st->path, sizeof st->path, "%s", url);
+    st->route = pd_route_find(method, url, &st->allow);
+    st->endpoint = pd_metrics_endpoint(url);
+    atomic_fetch_add(&h->in_flight, 1);
+    *req_cls = st;
+    const char *cl = MHD_lookup_connection_value(conn, MHD_HEADER_KIND,
+                                                 MHD_HTTP_HEADER_CONTENT_LENGTH);
+    if (cl && strtoull(cl, NULL, 10) > DISCARD_MAX) /* too big even to drain: reply now */
+        return error_reply(h, conn, st, 413, PD_E_TOO_LARGE, NULL,
+                           "request body over 65536 bytes");
+    return MHD_YES;
+}
+
+/* take_body: append an upload chunk under the cap.  Returns MHD_NO to cut a
+ * connection that keeps sending far beyond it. */
+static enum MHD_Result take_body(req_state *st, const char *data, size_t n)
+{
+    if (st->dropped || st->len + n > PD_MAX_BODY) {
+        st->dropped += n;
+        return st->dropped > DISCARD_MAX ? MHD_NO : MHD_YES;
+    }
+    if (!st->route || !st->route->has_body) return MHD_YES; /* not needed */
+    if (st->len + n > st->cap) {
+        size_t cap = st->cap ? st->cap : 1024;
+        while (cap < st->len + n) cap *= 2;
+        char *nb = realloc(st->body, cap);
+        if (!nb) return MHD_NO;
+        st->body = nb;
+        st->cap = cap;
+    }
+    memcpy(st->body + st->len, data, n);
+    st->len += n;
+    return MHD_YES;
+}
+
+/* access: MHD's access handler (see the top of the file). */
+static enum MHD_Result access_cb(void *cls, struct MHD_Connection *conn, const char *url,
+                                 const char *method, const char *version,
+                                 const char *upload_data, size_t *upload_data_size,
+                                 void **req_cls)
+{
+    pd_http *h = cls;
+    req_state *st = *req_cls;
+    (void)version;
+    if (!st) return begin(h, conn, url, method, req_cls);
+    if (st->status) { /* an early reply is already queued: drop the rest */
+        *upload_data_size = 0;
+        return MHD_YES;
+    }
+    if (*upload_data_size) {
+        enum MHD_Result r = take_body(st, upload_data, *upload_data_size);
+        *upload_data_size = 0;
+        return r;
+    }
+    if (st->dropped)
+        return error_reply(h, conn, st, 413, PD_E_TOO_LARGE, NULL,
+                           "request body over 65536 bytes");
+    if (!st->route)
+        return st->allow ? error_reply(h, conn, st, 405, PD_E_METHOD, st->allow,
+                                       "method not allowed for this path")
+                         : error_reply(h, conn, st, 404, PD_E_NOT_FOUND, NULL,
+                                       "no such endpoint");
+    pd_request req = {
+        method,
+        url,
+        MHD_lookup_connection_value(conn, MHD_HEADER_KIND, MHD_HTTP_HEADER_CONTENT_TYPE),
+        MHD_lookup_connection_value(conn, MHD_HEADER_KIND, MHD_HTTP_HEADER_ACCEPT),
+        st->body,
+        st->len,
+    };
+    pd_reply rep = {500, NULL, 0, NULL, NULL, -1};
+    st->route->handler(&h->cfg.ctx, &req, &rep);
+    return queue_reply(h, conn, st, &rep);
+}
+
+/* completed: log, count and free a request (runs on success and on abort). */
+static void completed_cb(void *cls, struct MHD_Connection *conn, void **req_cls,
+                         enum MHD_RequestTerminationCode toe)
+{
+    pd_http *h = cls;
+    req_state *st = *req_cls;
+    (void)conn;
+    if (!st) return;
+    uint64_t us = (pd_now_ns() - st->t0) / 1000u;
+    pd_metrics_request(h->cfg.ctx.metrics, st->endpoint, st->status);
+    if (h->cfg.log_requests) {
+        char line[256];
+        int n = snprintf(line, sizeof line, "%s %s %u %lluus cache=%s%s\n", st->method,
+                         st->path, st->status, (unsigned long long)us,
+                         st->cache < 0 ? "-" : st->cache ? "hit" : "miss",
+                         toe == MHD_REQUEST_TERMINATED_COMPLETED_OK ? "" : " aborted");
+        if (n > 0) {
+            ssize_t w = write(2, line, (size_t)n < sizeof line ? (size_t)n : sizeof line - 1);
+            (void)w;
+        }
+    }
+    free(st->body);
+    free(st);
+    *req_cls = NULL;
+    atomic_fetch_sub(&h->in_flight, 1);
+}
+
+/* pd_http_start: see http.h. */
+pd_http *pd_http_start(const pd_http_config *cfg, char *err, size_t errlen)
+{
+    struct sockaddr_in in4;
+    struct sockaddr_in6 in6;
+    struct sockaddr *sa;
+    unsigned flags = MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_AUTO | MHD_USE_ITC |
+                     MHD_USE_ERROR_LOG;
+    memset(&in4, 0, sizeof in4);
+    memset(&in6, 0, sizeof in6);
+    if (inet_pton(AF_INET, cfg->bind, &in4.sin_addr) == 1) {
+        in4.sin_family = AF_INET;
+        in4.sin_port = htons((uint16_t)cfg->port);
+        sa = (struct sockaddr *)&in4;
+    } else if (inet_pton(AF_INET6, cfg->bind, &in6.sin6_addr) == 1) {
+        in6.sin6_family = AF_INET6;
+        in6.sin6_port = htons((uint16_t)cfg->port);
+        sa = (struct sockaddr *)&in6;
+        flags |= MHD_USE_IPv6;
+    } else {
+        snprintf(err, errlen, "--bind %s is not a numeric IPv4 or IPv6 address", cfg->bind);
+        return NULL;
+    }
+    pd_http *h = calloc(1, sizeof *h);
+    if (!h) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    h->cfg = *cfg;
+    h->d = MHD_start_daemon(
+        flags, (uint16_t)cfg->port, NULL, NULL, access_cb, h, MHD_OPTION_SOCK_ADDR, sa,
+        MHD_OPTION_THREAD_POOL_SIZE, (unsigned)(cfg->threads ? cfg->threads : 1),
+        MHD_OPTION_CONNECTION_TIMEOUT, cfg->connection_timeout, MHD_OPTION_CONNECTION_LIMIT,
+        cfg->connection_limit, MHD_OPTION_NOTIFY_COMPLETED, completed_cb, h,
+        MHD_OPTION_LISTENING_ADDRESS_REUSE, 1u, MHD_OPTION_END);
+    if (!h->d) {
+        snprintf(err, errlen, "cannot start the HTTP daemon on %s port %u (in use?)",
+                 cfg->bind, cfg->port);
+        free(h);
+        return NULL;
+    }
+    const union MHD_DaemonInfo *info = MHD_get_daemon_info(h->d, MHD_DAEMON_INFO_BIND_PORT);
+    h->port = info ? info->port : cfg->port;
+    return h;
+}
+
+/* pd_http_port: see http.h. */
+unsigned pd_http_port(const pd_http *h)
+{
+    return h->port;
+}
+
+/* pd_http_stop: see http.h.  The wait polls every 5 ms, bounded by drain_ms. */
+void pd_http_stop(pd_http *h, int drain_ms)
+{
+    if (!h) return;
+    atomic_store(&h->closing, 1);
+    MHD_socket lsock = MHD_quiesce_daemon(h->d);
+    struct timespec tick = {0, 5000000L};
+    for (int waited = 0; waited < drain_ms && atomic_load(&h->in_flight) > 0; waited += 5)
+        nanosleep(&tick, NULL);
+    MHD_stop_daemon(h->d);
+    if (lsock != MHD_INVALID_SOCKET) close(lsock);
+    free(h);
+}

@@ -1,0 +1,136 @@
+/*
+ * main.c — pendulard, the HTTP JSON front end of libpendular.
+ *
+ *   pendulard [--bind ADDR] [--port N] [--cache FILE | --no-cache]
+ *             [--threads N] [--timeout S] [--max-connections N] [--quiet]
+ *   pendulard --openapi-yaml      print api/openapi.yaml (from the embedded
+ *                                 JSON spec) and exit
+ *
+ * Defaults: 127.0.0.1, port 8080, pendular-cache.sqlite in the working
+ * directory, one worker per online core.  Once listening it prints one line,
+ * "pendulard listening on ADDR port N", to stdout.  SIGINT or SIGTERM: stop
+ * accepting, finish the requests in flight (at most 10 s), commit and close
+ * the cache, exit 0.
+ */
+#include <errno.h>
+#include <limits.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cache.h"
+#include "http.h"
+#include "metrics.h"
+#include "yaml.h"
+
+#define DRAIN_MS 10000
+
+/* usage: the --help text. */
+static void usage(FILE *f)
+{
+    fputs("usage: pendulard [--bind ADDR] [--port N] [--cache FILE | --no-cache]\n"
+          "                 [--threads N] [--timeout S] [--max-connections N] [--quiet]\n"
+          "       pendulard --openapi-yaml | --version | --help\n"
+          "  --bind ADDR          numeric address to listen on (default 127.0.0.1)\n"
+          "  --port N             TCP port, 0 for an ephemeral one (default 8080)\n"
+          "  --cache FILE         SQLite result cache (default pendular-cache.sqlite)\n"
+          "  --no-cache           compute every request\n"
+          "  --threads N          worker threads (default: one per core)\n"
+          "  --timeout S          idle connection timeout, seconds (default 10)\n"
+          "  --max-connections N  concurrent connections (default 512)\n"
+          "  --quiet              no per-request log lines on stderr\n"
+          "  --openapi-yaml       print the OpenAPI document as YAML and exit\n",
+          f);
+}
+
+/* parse_uint: *out = s as an integer in [lo, hi]; returns 0, or -1. */
+static int parse_uint(const char *s, unsigned lo, unsigned hi, unsigned *out)
+{
+    char *end;
+    errno = 0;
+    unsigned long v = s ? strtoul(s, &end, 10) : 0;
+    if (!s || errno || end == s || *end || v < lo || v > hi) return -1;
+    *out = (unsigned)v;
+    return 0;
+}
+
+/* print_yaml: --openapi-yaml. */
+static int print_yaml(void)
+{
+    json_error_t e;
+    json_t *spec = json_loadb((const char *)pd_openapi_json, pd_openapi_json_len, 0, &e);
+    if (!spec) {
+        fprintf(stderr, "pendulard: embedded spec is not JSON: %s\n", e.text);
+        return 1;
+    }
+    int rc = pd_yaml_emit(spec, stdout);
+    json_decref(spec);
+    return rc ? 1 : 0;
+}
+
+/* main: parse flags, open the cache, serve until SIGINT/SIGTERM. */
+int main(int argc, char **argv)
+{
+    static pd_metrics metrics;
+    const char *cache_path = "pendular-cache.sqlite";
+    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+    pd_http_config cfg = {"127.0.0.1", 8080, ncpu > 0 ? (unsigned)ncpu : 1, 10, 512, 1,
+                          {NULL, &metrics}};
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        int bad = 0;
+        if (strcmp(a, "--bind") == 0 && v) cfg.bind = argv[++i];
+        else if (strcmp(a, "--port") == 0) bad = parse_uint(v, 0, 65535, &cfg.port), i++;
+        else if (strcmp(a, "--cache") == 0 && v) cache_path = argv[++i];
+        else if (strcmp(a, "--no-cache") == 0) cache_path = NULL;
+        else if (strcmp(a, "--threads") == 0) bad = parse_uint(v, 1, 256, &cfg.threads), i++;
+        else if (strcmp(a, "--timeout") == 0)
+            bad = parse_uint(v, 1, 3600, &cfg.connection_timeout), i++;
+        else if (strcmp(a, "--max-connections") == 0)
+            bad = parse_uint(v, 1, 100000, &cfg.connection_limit), i++;
+        else if (strcmp(a, "--quiet") == 0) cfg.log_requests = 0;
+        else if (strcmp(a, "--openapi-yaml") == 0) return print_yaml();
+        else if (strcmp(a, "--version") == 0) {
+            printf("pendulard %s (solver %d)\n", PENDULAR_VERSION, PENDULAR_SOLVER_VERSION);
+            return 0;
+        } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            usage(stdout);
+            return 0;
+        } else bad = 1;
+        if (bad) {
+            fprintf(stderr, "pendulard: bad argument near \"%s\"\n", a);
+            usage(stderr);
+            return 2;
+        }
+    }
+
+    /* Block the stop signals in every thread; the main thread sigwaits. */
+    sigset_t stop;
+    sigemptyset(&stop);
+    sigaddset(&stop, SIGINT);
+    sigaddset(&stop, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop, NULL);
+    signal(SIGPIPE, SIG_IGN);
+
+    if (cache_path) cfg.ctx.cache = pd_cache_open(cache_path, (int)cfg.threads);
+    char err[256];
+    pd_http *h = pd_http_start(&cfg, err, sizeof err);
+    if (!h) {
+        fprintf(stderr, "pendulard: %s\n", err);
+        pd_cache_close(cfg.ctx.cache);
+        return 1;
+    }
+    printf("pendulard listening on %s port %u (threads %u, cache %s)\n", cfg.bind,
+           pd_http_port(h), cfg.threads, cfg.ctx.cache ? cache_path : "off");
+    fflush(stdout);
+
+    int sig = 0;
+    sigwait(&stop, &sig);
+    fprintf(stderr, "pendulard: signal %d, draining\n", sig);
+    pd_http_stop(h, DRAIN_MS);
+    pd_cache_close(cfg.ctx.cache);
+    fprintf(stderr, "pendulard: stopped\n");
+    return 0;
+}
