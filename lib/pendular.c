@@ -314,7 +314,7 @@ void pendular_rescale(const pendular_case *c, const pendular_ncase *nc, const pe
     out->meridian_radius = nr->meridian_radius * R;
     /* xi is measured from the larger sphere's centre; from the caller's a: */
     double L = 1.0 + nc->separation + nc->radius_ratio;
-    out->centre_x = (sw ? L - nr->centre_x : nr->centre_x) * R;
+    out->centre_x = nr->ruptured ? 0.0 : (sw ? L - nr->centre_x : nr->centre_x) * R;
     out->centre_y = nr->centre_y * R;
     out->ruptured = nr->ruptured;
     out->rupture_distance = nr->rupture_distance * R;
