@@ -44,6 +44,9 @@ const pendular_model_type *pendular_model_find(const char *name);
 /* The built-in model tables, one per file. */
 extern const pendular_model_type pendular_model_toroidal;        /* toroidal.c */
 extern const pendular_model_type pendular_model_toroidal_newton; /* toroidal_newton.c */
+extern const pendular_model_type pendular_model_young_laplace;   /* young_laplace.c */
+extern const pendular_model_type pendular_model_willett;         /* willett.c */
+extern const pendular_model_type pendular_model_rabinovich;      /* rabinovich.c */
 
 /* pendular_fail: fill *err (which may be NULL) with status, field and a
  * printf-style message; returns status, so a model can

@@ -10,6 +10,9 @@
 static const pendular_model_type *const models[] = {
     &pendular_model_toroidal,
     &pendular_model_toroidal_newton,
+    &pendular_model_young_laplace,
+    &pendular_model_willett,
+    &pendular_model_rabinovich,
 };
 
 /* pendular_model_count: how many models this build has. */
