@@ -90,10 +90,19 @@ bench-http: deps
 	@$(MAKE) --no-print-directory server
 	@sh tests/bench/run_bench_http.sh $(B)
 
+# clang's -Wdouble-promotion, unlike gcc's, fires on the float constants NAN
+# and INFINITY (always exact); gcc checks the same code in the normal build.
+SAN_CFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
+              -Wno-double-promotion
+# Under asan any sanitizer report (leaks included) ends the program with exit
+# code 99, which no test expects: tests, the CLI and the daemon they spawn
+# inherit these.  Override by setting ASAN_OPTIONS / UBSAN_OPTIONS yourself.
+ASAN_OPTIONS  ?= detect_leaks=1:halt_on_error=1:abort_on_error=0:exitcode=99:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1
+UBSAN_OPTIONS ?= halt_on_error=1:print_stacktrace=1:exitcode=99
 asan: deps
-	@$(MAKE) --no-print-directory B=build/asan CC=clang OPT=-O1 \
-	  EXTRA_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
-	  EXTRA_LDFLAGS="-fsanitize=address,undefined" test
+	@ASAN_OPTIONS="$(ASAN_OPTIONS)" UBSAN_OPTIONS="$(UBSAN_OPTIONS)" \
+	  $(MAKE) --no-print-directory B=build/asan CC=clang OPT=-O1 \
+	  EXTRA_CFLAGS="$(SAN_CFLAGS)" EXTRA_LDFLAGS="-fsanitize=address,undefined" test
 
 leakcheck: deps all tests
 	@sh tests/leakcheck.sh $(B)

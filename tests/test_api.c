@@ -208,7 +208,9 @@ static int run(const char *cmd, char *out, size_t n)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-#define CLI "./build/pendular"
+/* The CLI of the build under test: run() goes through /bin/sh, which expands
+ * $PENDULAR_BUILD (set by tests/run_tests.sh; build/asan under make asan). */
+#define CLI "\"${PENDULAR_BUILD:-build}\"/pendular"
 
 /* The CLI: force and curve print JSON; batch keeps input order, reports a
  * bad line and goes on; CSV in, CSV out; --help for each command. */
