@@ -1,0 +1,317 @@
+/*
+ * accuracy.c — what accuracy costs in time: every model and setting over one
+ * fixed set of cases, timed, and compared with young-laplace at its tightest
+ * tolerance (1e-12); then each model against the 13 experimental curves of
+ * ../shared/data.  Run by `make bench` (tests/bench/run_bench.sh), which also
+ * draws the plot.
+ *
+ * THE CASES (fixed, normalised by the larger radius):
+ *   r     in {0.1, 0.25, 0.5, 0.75, 1}
+ *   theta in {0, 20, 40, 60} degrees, the same on both spheres
+ *   V*    in {1e-6, 1e-5, 1e-4, 1e-3, 1e-2}, keeping V* <= r^3/20 (a bridge
+ *         at most a twentieth of the small sphere's volume: the pendular
+ *         regime; larger ones engulf the small sphere)
+ *   d*    = f * D, f in {0, 0.3, 0.6, 0.85}, D = min(Lian's rupture distance,
+ *         young-laplace's stability limit), so every case is a bridge for
+ *         every model under the default rupture criterion.
+ * 19 (r, V) pairs x 4 angles x 4 gaps = 304 cases.  A case whose reference
+ * solve fails is dropped (the count is printed).
+ *
+ * TIMING: for each case and setting, pendular_solve is called repeatedly
+ * (enough calls for >= 20 us, at most 2000) between two
+ * clock_gettime(CLOCK_MONOTONIC) readings; the time per force of the case is
+ * the mean of those calls.  The table gives the median and 95th percentile
+ * over the cases, and the median and largest relative error in F against the
+ * reference.  A setting's failures (a non-zero status) are counted and left
+ * out of its statistics.
+ *
+ * Usage: accuracy OUTDIR   (writes OUTDIR/accuracy.csv and OUTDIR/data.csv)
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "pendular.h"
+
+#define MAXC 512
+
+typedef struct {
+    pendular_ncase nc;
+    double fref; /* young-laplace at 1e-12 */
+} bench_case;
+
+typedef struct {
+    const char *model;
+    const char *label; /* setting as printed */
+    double tol;
+    int increments;
+} setting;
+
+static const setting settings[] = {
+    {"toroidal", "tol=1e-4", 1e-4, 0},
+    {"toroidal", "tol=1e-8", 1e-8, 0},
+    {"toroidal", "tol=1e-12 (default)", 1e-12, 0},
+    {"toroidal-newton", "increments=1", 0, 1},
+    {"toroidal-newton", "increments=2", 0, 2},
+    {"toroidal-newton", "increments=8 (default)", 0, 8},
+    {"toroidal-newton", "increments=32", 0, 32},
+    {"young-laplace", "tol=1e-4", 1e-4, 0},
+    {"young-laplace", "tol=1e-6", 1e-6, 0},
+    {"young-laplace", "tol=1e-8 (default)", 1e-8, 0},
+    {"young-laplace", "tol=1e-10", 1e-10, 0},
+    {"young-laplace", "tol=1e-12 (reference)", 1e-12, 0},
+    {"willett", "closed form", 0, 0},
+    {"rabinovich", "closed form", 0, 0},
+};
+#define NSET (sizeof settings / sizeof settings[0])
+
+/* now_ns: CLOCK_MONOTONIC in nanoseconds. */
+static double now_ns(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
+}
+
+/* cmp_double: qsort order of doubles. */
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* quantile: the q-quantile (nearest rank) of the sorted v[0..n-1]. */
+static double quantile(const double *v, int n, double q)
+{
+    int k = (int)ceil(q * n) - 1;
+    if (k < 0) k = 0;
+    if (k >= n) k = n - 1;
+    return v[k];
+}
+
+/* options_of: the pendular_options of setting s. */
+static pendular_options options_of(const setting *s)
+{
+    pendular_options o = pendular_options_default();
+    o.model = s->model;
+    o.tolerance = s->tol;
+    o.increments = s->increments;
+    return o;
+}
+
+/* build_cases: the fixed case set (see the file comment) with reference
+ * forces; returns the count kept, *dropped the count whose reference failed. */
+static int build_cases(bench_case *cs, int *dropped)
+{
+    static const double rs[] = {0.1, 0.25, 0.5, 0.75, 1.0};
+    static const double ths[] = {0, 20, 40, 60};
+    static const double vs[] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2};
+    static const double fs[] = {0, 0.3, 0.6, 0.85};
+    pendular_options ref = pendular_options_default(), lim;
+    ref.model = "young-laplace";
+    ref.tolerance = 1e-12;
+    lim = ref;
+    lim.rupture = "model";
+    int n = 0;
+    *dropped = 0;
+    for (size_t i = 0; i < 5; i++)
+        for (size_t k = 0; k < 5; k++) {
+            if (vs[k] > rs[i] * rs[i] * rs[i] / 20) continue;
+            for (size_t j = 0; j < 4; j++) {
+                pendular_ncase nc = {rs[i], 0, vs[k], ths[j], ths[j]};
+                double dl = 0, dy = 0;
+                pendular_error e;
+                if (pendular_rupture_distance(&nc, NULL, &dl, &e) != PENDULAR_OK ||
+                    pendular_rupture_distance(&nc, &lim, &dy, &e) != PENDULAR_OK) {
+                    *dropped += 4;
+                    continue;
+                }
+                double D = fmin(dl, dy);
+                for (size_t m = 0; m < 4; m++) {
+                    nc.separation = fs[m] * D;
+                    pendular_nresult out;
+                    if (pendular_solve(&nc, &ref, NULL, &out, &e) != PENDULAR_OK ||
+                        out.ruptured) {
+                        (*dropped)++;
+                        continue;
+                    }
+                    cs[n].nc = nc;
+                    cs[n].fref = out.force;
+                    n++;
+                }
+            }
+        }
+    return n;
+}
+
+/* time_case: mean ns per pendular_solve of case c under options o; *force
+ * receives the force and the status is returned. */
+static pendular_status time_case(const bench_case *c, const pendular_options *o,
+                                 double *ns, double *force)
+{
+    pendular_nresult out;
+    pendular_error e;
+    double t0 = now_ns();
+    pendular_status st = pendular_solve(&c->nc, o, NULL, &out, &e);
+    double t1 = now_ns();
+    *force = out.force;
+    if (st != PENDULAR_OK) return st;
+    int reps = (int)fmin(2000.0, fmax(1.0, 20000.0 / fmax(t1 - t0, 1.0)));
+    t0 = now_ns();
+    for (int i = 0; i < reps; i++) pendular_solve(&c->nc, o, NULL, &out, &e);
+    t1 = now_ns();
+    *ns = (t1 - t0) / reps;
+    return st;
+}
+
+/* read_curve: a two-column CSV with one header line into x, y (at most
+ * cap); returns the count or -1. */
+static int read_curve(const char *path, double *x, double *y, int cap)
+{
+    FILE *f = fopen(path, "r");
+    char line[256];
+    int n = 0;
+    if (!f) return -1;
+    if (!fgets(line, sizeof line, f)) { fclose(f); return -1; }
+    while (n < cap && fgets(line, sizeof line, f))
+        if (sscanf(line, "%lf,%lf", &x[n], &y[n]) == 2) n++;
+    fclose(f);
+    return n;
+}
+
+/* One experimental curve: file, radii (m), volume (m^3), angle, sigma, and
+ * the units of its columns. */
+typedef struct {
+    const char *file;
+    double ra, rb, v, theta, sigma, xunit, yunit;
+} curve;
+
+static const curve curves[] = {
+    {"rabinovich2005_case1.csv", 35e-6, 19e-6, 0.2e-18, 10, 27.5e-3, 1e-6, 1e-6},
+    {"rabinovich2005_case2.csv", 32.5e-6, 19e-6, 1.2e-18, 10, 27.5e-3, 1e-6, 1e-6},
+    {"rabinovich2005_case3.csv", 27.5e-6, 19e-6, 3.6e-18, 10, 27.5e-3, 1e-6, 1e-6},
+    {"willett2000_r1_V13.6nL.csv", 2.381e-3, 2.381e-3, 13.6e-12, 0, 20.6e-3, 1e-3, 1e-3},
+    {"willett2000_r1_V31.3nL.csv", 2.381e-3, 2.381e-3, 31.3e-12, 0, 20.6e-3, 1e-3, 1e-3},
+    {"willett2000_r1_V74.2nL.csv", 2.381e-3, 2.381e-3, 74.2e-12, 0, 20.6e-3, 1e-3, 1e-3},
+    {"willett2000_r1.5_V9.6nL.csv", 2.381e-3, 1.588e-3, 9.6e-12, 0, 20.6e-3, 1e-3, 1e-3},
+    {"willett2000_r1.5_V13.2nL.csv", 2.381e-3, 1.588e-3, 13.2e-12, 0, 20.6e-3, 1e-3, 1e-3},
+    {"willett2000_r1.5_V24.7nL.csv", 2.381e-3, 1.588e-3, 24.7e-12, 0, 20.6e-3, 1e-3, 1e-3},
+    {"willett2000_r1.5_V59.3nL.csv", 2.381e-3, 1.588e-3, 59.3e-12, 0, 20.6e-3, 1e-3, 1e-3},
+    {"willett2000_r2_V25.3nL.csv", 2.381e-3, 1.191e-3, 25.3e-12, 0, 20.6e-3, 1e-3, 1e-3},
+    {"willett2000_r2_V61.8nL.csv", 2.381e-3, 1.191e-3, 61.8e-12, 0, 20.6e-3, 1e-3, 1e-3},
+    {"willett2000_r2_V127.8nL.csv", 2.381e-3, 1.191e-3, 127.8e-12, 0, 20.6e-3, 1e-3, 1e-3},
+};
+#define NCURVE (sizeof curves / sizeof curves[0])
+
+/* experiments: the RMS relative deviation (F_model - F_exp)/F_exp of each
+ * model (default settings) over the points of each curve with separation
+ * below 0.8 of Lian's rupture distance, and pooled over all such points. */
+static void experiments(void)
+{
+    static const char *models[] = {"toroidal", "toroidal-newton", "young-laplace", "willett",
+                                   "rabinovich"};
+    enum { NM = 5 };
+    const char *dir = getenv("PENDULAR_DATA") ? getenv("PENDULAR_DATA") : "../shared/data";
+    double all[NM] = {0};
+    int nall[NM] = {0};
+    printf("\nRMS relative deviation from the experimental curves (points with separation "
+           "< 0.8 D_rup, Lian)\n");
+    printf("%-30s %4s", "curve", "pts");
+    for (int m = 0; m < NM; m++) printf(" %15s", models[m]);
+    printf("\n");
+    for (size_t i = 0; i < NCURVE; i++) {
+        const curve *cv = &curves[i];
+        char path[512];
+        double x[128], y[128];
+        snprintf(path, sizeof path, "%s/%s", dir, cv->file);
+        int n = read_curve(path, x, y, 128);
+        if (n <= 0) {
+            printf("%-30s missing\n", cv->file);
+            continue;
+        }
+        double ss[NM] = {0};
+        int used[NM] = {0}, npts = 0;
+        for (int k = 0; k < n; k++) {
+            pendular_case c = {cv->ra, cv->rb, x[k] * cv->xunit, cv->v, cv->theta, cv->theta,
+                               cv->sigma};
+            pendular_result res;
+            pendular_options o = pendular_options_default();
+            if (pendular_force(&c, &o, &res) != PENDULAR_OK) continue;
+            if (!(c.separation < 0.8 * res.rupture_distance)) continue;
+            npts++;
+            double fe = y[k] * cv->yunit;
+            for (int m = 0; m < NM; m++) {
+                o.model = models[m];
+                if (pendular_force(&c, &o, &res) != PENDULAR_OK) continue;
+                double dev = (res.force - fe) / fe;
+                ss[m] += dev * dev;
+                used[m]++;
+                all[m] += dev * dev;
+                nall[m]++;
+            }
+        }
+        printf("%-30s %4d", cv->file, npts);
+        for (int m = 0; m < NM; m++) {
+            if (used[m] == npts && npts > 0) printf(" %14.1f%%", 100 * sqrt(ss[m] / used[m]));
+            else printf(" %9.1f%%(%2d)", used[m] ? 100 * sqrt(ss[m] / used[m]) : 0.0, used[m]);
+        }
+        printf("\n");
+    }
+    printf("%-30s %4d", "all points", nall[0]);
+    for (int m = 0; m < NM; m++) printf(" %14.1f%%", nall[m] ? 100 * sqrt(all[m] / nall[m]) : 0.0);
+    printf("\n");
+}
+
+int main(int argc, char **argv)
+{
+    const char *outdir = argc > 1 ? argv[1] : ".";
+    static bench_case cs[MAXC];
+    static double t[MAXC], er[MAXC];
+    int dropped = 0;
+    double t0 = now_ns();
+    int n = build_cases(cs, &dropped);
+    printf("accuracy vs time: %d cases (%d dropped: reference failed), reference "
+           "young-laplace tol=1e-12, built in %.1f s\n\n",
+           n, dropped, (now_ns() - t0) * 1e-9);
+    char path[512];
+    snprintf(path, sizeof path, "%s/accuracy.csv", outdir);
+    FILE *csv = fopen(path, "w");
+    if (!csv) {
+        perror(path);
+        return 1;
+    }
+    fprintf(csv, "model,setting,time_ns_median,time_ns_p95,err_median,err_max\n");
+    printf("%-16s %-24s %12s %12s %10s %10s %5s\n", "model", "setting", "median ns",
+           "p95 ns", "err median", "err max", "fail");
+    for (size_t s = 0; s < NSET; s++) {
+        pendular_options o = options_of(&settings[s]);
+        int m = 0, fails = 0;
+        for (int i = 0; i < n; i++) {
+            double ns = 0, f = 0;
+            if (time_case(&cs[i], &o, &ns, &f) != PENDULAR_OK) {
+                fails++;
+                continue;
+            }
+            t[m] = ns;
+            er[m] = fabs(f - cs[i].fref) / fabs(cs[i].fref);
+            m++;
+        }
+        if (m == 0) {
+            printf("%-16s %-24s all cases failed\n", settings[s].model, settings[s].label);
+            continue;
+        }
+        qsort(t, (size_t)m, sizeof t[0], cmp_double);
+        qsort(er, (size_t)m, sizeof er[0], cmp_double);
+        double tm = quantile(t, m, 0.5), tp = quantile(t, m, 0.95);
+        double em = quantile(er, m, 0.5), ex = er[m - 1];
+        printf("%-16s %-24s %12.0f %12.0f %10.2e %10.2e %5d\n", settings[s].model,
+               settings[s].label, tm, tp, em, ex, fails);
+        fprintf(csv, "%s,%s,%.1f,%.1f,%.3e,%.3e\n", settings[s].model, settings[s].label, tm,
+                tp, em, ex);
+    }
+    fclose(csv);
+    experiments();
+    return 0;
+}
