@@ -30,8 +30,6 @@ fi
 
 # The error of the reference against itself is 0: plot it at the floor 1e-16.
 gnuplot <<GP
-set terminal pngcairo size 900,600 noenhanced
-set output "$OUT/accuracy.png"
 set datafile separator ","
 set logscale xy
 set format x "10^{%L}"
@@ -43,9 +41,9 @@ set ylabel "median relative error in F vs young-laplace at 1e-12"
 set title "pendular: what accuracy costs in time"
 set grid
 set key outside right
-floor(e) = e > 1e-16 ? e : 1e-16
+lowest(e) = e > 1e-16 ? e : 1e-16
 plot for [m in "toroidal toroidal-newton young-laplace willett rabinovich"] \
-     "$OUT/accuracy.csv" using (strcol(1) eq m ? \$3 : 1/0):(floor(\$5)) \
+     "$OUT/accuracy.csv" using (strcol(1) eq m ? \$3 : 1/0):(lowest(\$5)) \
      with linespoints pointsize 1.5 title m
 GP
 echo "wrote $OUT/accuracy.png"
