@@ -253,27 +253,47 @@ static pendular_status newton_solve(const pendular_ncase *nc, const pendular_opt
         X[3] = g.eta;
         X[4] = g.rho;
         int only0 = nc->contact_angle_a == 0.0 && nc->contact_angle_b == 0.0;
-        for (int k = only0 ? N : 1; k <= N; k++) {
+        /* N equal steps in theta; a step that fails (no convergence, or a
+           solution off the physical branch) is halved and retried, down to
+           1/(1024 N), so the continuation follows the branch it started on */
+        double frac = only0 ? 1.0 : 0.0, h = 1.0 / N, Xs[5];
+        int steps = 0;
+        do {
+            double next = only0 ? 1.0 : fmin(1.0, frac + h);
+            if (1.0 - next < 1e-12) next = 1.0;
             torus_setup sk;
-            setup_at(nc, (double)k / N, &sk);
-            double tk = k == N ? tol : fmax(tol, 1e-8); /* intermediate steps: loose */
-            if (newton(&sk, nc->volume, X, tk, maxit, &iters, &res) != 0) {
+            setup_at(nc, next, &sk);
+            memcpy(Xs, X, sizeof X);
+            double tk = next == 1.0 ? tol : fmax(tol, 1e-8); /* intermediate steps: loose */
+            int ok = newton(&sk, nc->volume, X, tk, maxit, &iters, &res) == 0;
+            int branch = ok && on_branch(&sk, X);
+            if (!branch) {
+                memcpy(X, Xs, sizeof X);
+                if (!only0 && h > 1.0 / (1024.0 * N)) {
+                    h *= 0.5;
+                    continue;
+                }
                 /* is it the method, or does no bridge exist at these angles? */
                 int it1 = 0;
                 if (torus_solve_volume(&sk, nc->volume, tol, maxit, 0.0, &g, &it1, err) ==
                     PENDULAR_ENOBRIDGE)
                     return PENDULAR_ENOBRIDGE;
+                if (ok)
+                    return pendular_fail(err, PENDULAR_ENOBRIDGE, NULL,
+                                         "toroidal-newton: the continuation left the physical "
+                                         "branch at %.4g of the contact angles",
+                                         next);
                 return pendular_fail(err, PENDULAR_EMAXITER, NULL,
-                                     "toroidal-newton: Newton did not converge at increment %d of %d "
-                                     "(scaled residual %.3g)",
-                                     k, N, res);
+                                     "toroidal-newton: Newton did not converge at %.4g of the "
+                                     "contact angles (scaled residual %.3g)",
+                                     next, res);
             }
-            if (!on_branch(&sk, X))
-                return pendular_fail(err, PENDULAR_ENOBRIDGE, NULL,
-                                     "toroidal-newton: the continuation left the physical branch at "
-                                     "increment %d of %d (no bridge there)",
-                                     k, N);
-        }
+            frac = next;
+            h = fmin(1.0 / N, 2.0 * h);
+            if (++steps > 64 * N)
+                return pendular_fail(err, PENDULAR_EMAXITER, NULL,
+                                     "toroidal-newton: continuation needed over %d steps", 64 * N);
+        } while (frac < 1.0);
     }
     geom_from_x(&s, X, &g);
     torus_force(&s, &g, out);

@@ -115,29 +115,32 @@ int torus_geometry(const torus_setup *s, double delta, torus_geom *g)
     return isfinite(v) && v > 0.0 ? 0 : -1;
 }
 
-/* torus_force: see torus.h. */
+/* torus_force: see torus.h.  At the evaluation section (the gorge, or the
+ * nearer contact line when the gorge lies outside the bridge) of height y
+ * and meridian slope phi, the toroidal surface has the principal curvatures
+ * cos(phi)/y (azimuthal) and -1/rho (meridian), so P = cos(phi)/y - 1/rho and
+ * F* = 2 y cos(phi) - P y^2 = y cos(phi) + y^2/rho; at the gorge (phi = 0,
+ * y = eta - rho) this is eq. 5, eta (eta - rho)/rho. */
 void torus_force(const torus_setup *s, const torus_geom *g, pendular_nresult *out)
 {
-    double rho = g->rho, n = g->neck;
-    double P = 1.0 / n - 1.0 / rho; /* (p_liquid - p_gas) R / sigma at the gorge */
-    double y, cphi;
-    if (g->uA > 0.0) { /* the circle's neck lies inside sphere A: take contact line A */
+    double rho = g->rho, y, cphi;
+    if (g->uA > 0.0) { /* the circle's gorge lies inside sphere A: contact line A */
         y = g->yA;
         cphi = g->wA / rho;
-    } else if (g->uB < 0.0) { /* ... inside sphere B: take contact line B */
+    } else if (g->uB < 0.0) { /* ... inside sphere B: contact line B */
         y = g->yB;
         cphi = g->wB / rho;
     } else {
-        y = n;
+        y = g->neck;
         cphi = 1.0;
     }
     out->force_tension = 2.0 * y * cphi;
-    out->force_pressure = (y == n) ? n * n / rho - n : -P * y * y;
-    out->force = out->force_tension + out->force_pressure;
-    out->pressure = P;
+    out->force_pressure = y * y / rho - y * cphi;
+    out->force = y * cphi + y * y / rho;
+    out->pressure = cphi / y - 1.0 / rho;
     out->filling_angle_a = atan2(g->spsi, g->cpsi) / PENDULAR_DEG;
     out->filling_angle_b = atan2(g->schi, g->cchi) / PENDULAR_DEG;
-    out->neck_radius = n;
+    out->neck_radius = g->neck;
     out->meridian_radius = rho;
     out->centre_x = g->xi;
     out->centre_y = g->eta;

@@ -85,9 +85,10 @@ double torus_volume_from(const torus_setup *s, torus_geom *g);
 
 /* torus_force: the force, its parts, the pressure and the geometric outputs
  * of the bridge g into out (normalised).  The gorge method (eq. 5) when the
- * circle's neck x = xi lies between the contact points; otherwise the force
- * is taken at the narrowest real cross-section, the nearer contact line, as
- * 2 y cos(phi) - P y^2 with the model's Laplace pressure P — equal to the
+ * circle's gorge x = xi lies between the contact points.  Otherwise the
+ * bridge has no neck and the force is taken at its narrowest real
+ * cross-section, the nearer contact line, as 2 y cos(phi) - P y^2 with the
+ * toroidal curvature of that section, P = cos(phi)/y - 1/rho: equal to the
  * gorge value when xi reaches the contact line, so F* is continuous. */
 void torus_force(const torus_setup *s, const torus_geom *g, pendular_nresult *out);
 
