@@ -267,11 +267,13 @@ void pd_http_stop(pd_http *h, int drain_ms)
 {
     if (!h) return;
     atomic_store(&h->closing, 1);
+    /* After quiescing MHD no longer uses the listening socket; closing it
+     * now makes new connections fail at once instead of queueing. */
     MHD_socket lsock = MHD_quiesce_daemon(h->d);
+    if (lsock != MHD_INVALID_SOCKET) close(lsock);
     struct timespec tick = {0, 5000000L};
     for (int waited = 0; waited < drain_ms && atomic_load(&h->in_flight) > 0; waited += 5)
         nanosleep(&tick, NULL);
     MHD_stop_daemon(h->d);
-    if (lsock != MHD_INVALID_SOCKET) close(lsock);
     free(h);
 }
