@@ -19,7 +19,9 @@
  *        + c_b [(x_B - L)(eta - y_B) - y_B (xi - x_B)]
  *   f5 = pi [G(x_B - xi) - G(x_A - xi)] - V_capA - V_capB - V*,
  *        G(u) = (eta^2 + rho^2) u - u^3/3 - eta u w - eta rho^2 asin(u/rho),
- *        w = sqrt(rho^2 - u^2)   (eq. 15, with arctan(-u/w) = -asin(u/rho))
+ *        w = sqrt(rho^2 - u^2)   (eq. 15, with arctan(-u/w) = -asin(u/rho)),
+ *        evaluated as torus_y2_integral (the same function, regrouped about
+ *        the neck so that it does not cancel)
  * with dG/du = (eta - w)^2, dG/deta = 2 eta u - u w - rho^2 asin(u/rho),
  * dG/drho = 2 rho u - 2 eta rho asin(u/rho), dV_capA/dx_A = -pi y_A^2 and
  * dV_capB/dx_B = pi y_B^2.  A test checks every entry against central
@@ -56,8 +58,6 @@ int torus_newton_system(const torus_setup *s, double V, const double Z[5], doubl
     if (!(fabs(uA) < rho && fabs(uB) < rho)) return -1;
     double wA = sqrt((rho - uA) * (rho + uA)), wB = sqrt((rho - uB) * (rho + uB));
     double asA = asin(uA / rho), asB = asin(uB / rho);
-    double GA = (eta * eta + rho * rho) * uA - uA * uA * uA / 3.0 - eta * uA * wA - eta * rho * rho * asA;
-    double GB = (eta * eta + rho * rho) * uB - uB * uB * uB / 3.0 - eta * uB * wB - eta * rho * rho * asB;
     double capA = M_PI * hA * (3.0 * yA * yA + hA * hA) / 6.0;
     double capB = M_PI * hB * (3.0 * yB * yB + hB * hB) / 6.0;
 
@@ -66,7 +66,8 @@ int torus_newton_system(const torus_setup *s, double V, const double Z[5], doubl
     /* x_A xi - 1 = e - hA - hA e */
     f[2] = s->sa * (e - hA - hA * e + yA * eta) - s->ca * (xA * eta - yA * xi);
     f[3] = s->sb * (-p * uB + yB * (eta - yB)) + s->cb * (p * (eta - yB) + yB * uB);
-    f[4] = M_PI * (GB - GA) - capA - capB - V;
+    /* f5 as eq. 14-15, evaluated in the regrouped, cancellation-free form */
+    f[4] = M_PI * torus_y2_integral(eta - rho, rho, uA, wA, uB, wB) - capA - capB - V;
     if (J == NULL) return 0;
 
     /* derivatives in the paper's X, then d/dh_A = -d/dx_A (x_A = 1 - h_A) */

@@ -13,10 +13,9 @@
  * from differences of O(1) coordinates.
  *
  * Volume (eqs. 11-15), with u = x - xi and w = eta - y = sqrt(rho^2 - u^2):
- *   V* / pi = [(eta^2 + rho^2) u - u^3/3 - eta u w - eta rho^2 asin(u/rho)]_A^B
- *           - h_A^2 (3 - h_A)/3 - h_B^2 (3r - h_B)/3,
+ *   V* / pi = int_uA^uB y^2 du - h_A^2 (3 - h_A)/3 - h_B^2 (3r - h_B)/3,
  * the caps (eq. 12) written by their heights, h = y^2/(1 + cos), and the
- * asin difference taken as the arc angle between the two centre directions.
+ * integral (eq. 15) regrouped about the neck (torus_y2_integral).
  */
 #include <float.h>
 #include <math.h>
@@ -62,17 +61,52 @@ static double cap_height(double c, double sn)
     return c > 0.0 ? sn * sn / (1.0 + c) : 1.0 - c;
 }
 
+/* arc_S1, arc_S2: S1(a) = int_0^a (1 - cos b) cos b db = sin a - a/2 - sin a cos a / 2
+ * and S2(a) = int_0^a (1 - cos b)^2 cos b db = 2 sin a - a - sin a cos a - sin^3 a / 3,
+ * given s = sin a, c = cos a.  Both vanish like a^3 and a^5: below |a| = 0.25
+ * their Taylor series (from sin x = x - f(x), f the odd series
+ * sum (-1)^(j+1) x^(2j+1)/(2j+1)!) is used instead of the cancelling closed form. */
+static void arc_S(double a, double s, double c, double *S1, double *S2)
+{
+    if (fabs(a) > 0.25) {
+        *S1 = s - 0.5 * a - 0.5 * s * c;
+        *S2 = 2.0 * s - a - s * c - s * s * s / 3.0;
+        return;
+    }
+    double a2 = a * a, term = a, s1 = 0.0, s2 = 0.0, p2 = 2.0, p3 = 3.0;
+    for (int j = 1; j <= 10; j++) { /* term = (-1)^(j+1) a^(2j+1) / (2j+1)! */
+        term *= (j == 1 ? 1.0 : -1.0) * a2 / ((2.0 * j) * (2.0 * j + 1.0));
+        p2 *= 4.0; /* 2^(2j+1) */
+        p3 *= 9.0; /* 3^(2j+1) */
+        s1 += term * (p2 / 4.0 - 1.0);
+        s2 += term * (-1.75 + p2 / 2.0 - p3 / 12.0);
+    }
+    *S1 = s1;
+    *S2 = s2;
+}
+
+/* torus_y2_integral: see torus.h.  With u = rho sin(b), the profile is
+ * y = n + rho (1 - cos b), n the neck radius, so
+ *   int y^2 du = n^2 (uB - uA) + 2 n rho^2 [S1]_A^B + rho^3 [S2]_A^B,
+ * every term positive when the gorge lies between the ends: no cancellation
+ * even for the nearly flat menisci of contact angles near 90 deg, where the
+ * textbook form (eq. 15) subtracts terms of order rho^2 >> V. */
+double torus_y2_integral(double n, double rho, double uA, double wA, double uB, double wB)
+{
+    double S1A, S2A, S1B, S2B;
+    arc_S(atan2(uA, wA), uA / rho, wA / rho, &S1A, &S2A);
+    arc_S(atan2(uB, wB), uB / rho, wB / rho, &S1B, &S2B);
+    return n * n * (uB - uA) + 2.0 * n * rho * rho * (S1B - S1A) + rho * rho * rho * (S2B - S2A);
+}
+
 /* torus_volume_from: see torus.h. */
 double torus_volume_from(const torus_setup *s, torus_geom *g)
 {
-    double eta = g->eta, rho = g->rho, uA = g->uA, uB = g->uB;
     g->hA = cap_height(g->cpsi, g->spsi);
     g->hB = s->r * cap_height(g->cchi, g->schi);
     /* centre directions m = (-u, w)/rho at A and B; arc = angle from A's to B's */
-    g->arc = atan2(-uA * g->wB + g->wA * uB, uA * uB + g->wA * g->wB);
-    double du = uB - uA;
-    double integral = (eta * eta + rho * rho) * du - du * (uB * uB + uA * uB + uA * uA) / 3.0 -
-                      eta * (uB * g->wB - uA * g->wA) - eta * rho * rho * g->arc;
+    g->arc = atan2(-g->uA * g->wB + g->wA * g->uB, g->uA * g->uB + g->wA * g->wB);
+    double integral = torus_y2_integral(g->neck, g->rho, g->uA, g->wA, g->uB, g->wB);
     double caps = g->hA * g->hA * (3.0 - g->hA) / 3.0 + g->hB * g->hB * (3.0 * s->r - g->hB) / 3.0;
     g->volume = M_PI * (integral - caps);
     return g->volume;
@@ -251,10 +285,11 @@ pendular_status torus_solve_volume(const torus_setup *s, double V, double tol, i
         n++;
     }
     *iters = n;
-    /* a root at the edge of the valid region is no root: V* exceeds the
-       largest toroidal bridge (the contact line would pass the apex of the
-       meniscus or the sphere's pole) */
-    if (torus_geometry(s, exp(b), g) != 0 || !(fabs(g->volume / V - 1.0) <= 1e-8))
+    /* a "root" at the edge of the valid region, where ln V jumps from below
+       ln V* to the invalid side (+HUGE), is no root: V* exceeds the largest
+       toroidal bridge (the meniscus would have to turn convex, or the neck
+       closes again) */
+    if (torus_geometry(s, exp(b), g) != 0 || !(isfinite(fc) || fabs(fb) < 1e-9))
         return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
                              "the volume is too large for a toroidal bridge at this separation");
     return PENDULAR_OK;

@@ -83,6 +83,11 @@ int torus_newton_system(const torus_setup *s, double V, const double X[5], doubl
  * Newton method, whose unknowns give the points directly. */
 double torus_volume_from(const torus_setup *s, torus_geom *g);
 
+/* torus_y2_integral: int_{uA}^{uB} y(u)^2 du for the lower arc of radius rho
+ * whose lowest point (u = 0) has height n, the ends given relative to the
+ * centre (u = x - xi, w = sqrt(rho^2 - u^2) >= 0).  Cancellation-free. */
+double torus_y2_integral(double n, double rho, double uA, double wA, double uB, double wB);
+
 /* torus_force: the force, its parts, the pressure and the geometric outputs
  * of the bridge g into out (normalised).  The gorge method (eq. 5) when the
  * circle's gorge x = xi lies between the contact points.  Otherwise the

@@ -1,0 +1,273 @@
+/*
+ * test_stress.c — the stress grid of issue 5: a dense grid plus a fixed-seed
+ * random sample over r in [0.05, 1], theta_a, theta_b in [0, 89] deg
+ * independently, V* in [1e-12, 0.1], d* in [0, 1.2 D_rup], for "toroidal"
+ * and "toroidal-newton" (and "young-laplace", when the build has it, on a
+ * sparser grid).  Asserted on every case: no NaN or Inf in any output; a
+ * status of "ok" or "no bridge" only (never a non-convergence), and "no
+ * bridge" only where a scan of the model's family over rho confirms that no
+ * toroidal bridge holds the volume; ruptured
+ * exactly when d > D_rup; the two toroidal methods agree to 1e-10.  Along
+ * each d-line of the grid: F* continuous (no step larger than four times its
+ * neighbours'), and non-increasing where the model is monotone: bridges
+ * small against the smaller sphere (V* <= 0.05 r^3) with theta_a + theta_b
+ * <= 120 deg.  Outside that region the toroidal force can first rise with the
+ * gap (large bridges, or large angles, whose force at contact is small or
+ * even repulsive), and only continuity is asserted.  On the random sample: the a/b swap gives
+ * the same bits and a change of scale the same F* to 1e-10 (the inputs then
+ * differ in the last bits, and the solve's tolerance is ~1e-13 in ln(rho)).
+ */
+#include "testutil.h"
+
+#include "pendular.h"
+#include "torus.h"
+
+#define NLINE 24 /* points per d-line: 0 .. 1.2 D_rup */
+
+/* The tallies the README reports. */
+typedef struct {
+    long cases, solved, ruptured, nobridge, newton_failed;
+    double worst_agree, worst_scale;
+} tally;
+
+/* splitmix64: a fixed-seed generator, the same sequence on every machine. */
+static uint64_t rng_state = 0x243F6A8885A308D3ull;
+static double uniform(void)
+{
+    uint64_t z = (rng_state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return (double)(z >> 11) * 0x1.0p-53;
+}
+
+/* check_finite: fail unless every double of nr is finite. */
+static void check_finite(const pendular_nresult *nr, const pendular_ncase *nc, const char *model)
+{
+    const double v[] = {nr->force, nr->force_tension, nr->force_pressure, nr->pressure,
+                        nr->filling_angle_a, nr->filling_angle_b, nr->neck_radius,
+                        nr->meridian_radius, nr->centre_x, nr->centre_y, nr->rupture_distance,
+                        nr->residual};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!isfinite(v[i]))
+            fail_msg("%s: non-finite output %zu at r=%.17g d=%.17g V=%.17g ta=%.17g tb=%.17g", model,
+                     i, nc->radius_ratio, nc->separation, nc->volume, nc->contact_angle_a,
+                     nc->contact_angle_b);
+}
+
+/* check_no_bridge: "no bridge" must be true of the model: scan the
+ * toroidal family over rho (400 log-spaced distances from the pinch,
+ * 1e-14 .. 1e5) and require that no valid bridge of it holds V* — V* lies
+ * below the pinched bridge's volume or above every volume of the family. */
+static void check_no_bridge(const pendular_ncase *nc)
+{
+    torus_setup s;
+    torus_geom g;
+    double vmin = HUGE_VAL, vmax = 0.0;
+    torus_setup_init(&s, nc);
+    if (s.rho1 < 0.0) return; /* eta < rho for every rho: no circle at all */
+    for (int i = 0; i <= 400; i++) {
+        double delta = pow(10.0, -14.0 + 19.0 * i / 400.0);
+        if (torus_geometry(&s, delta, &g) != 0) continue;
+        vmin = fmin(vmin, g.volume);
+        vmax = fmax(vmax, g.volume);
+    }
+    if (nc->volume >= vmin * (1 + 1e-9) && nc->volume <= vmax * (1 - 1e-9))
+        fail_msg("\"no bridge\" at r=%.17g d=%.17g V=%.17g ta=%.17g tb=%.17g, but the family "
+                 "holds volumes %.6g .. %.6g",
+                 nc->radius_ratio, nc->separation, nc->volume, nc->contact_angle_a,
+                 nc->contact_angle_b, vmin, vmax);
+}
+
+/* one_case: run both toroidal methods on nc, assert the per-case properties,
+ * return the toroidal result in *out and its status. */
+static pendular_status one_case(const pendular_ncase *nc, double d_rup, tally *t,
+                                pendular_nresult *out)
+{
+    pendular_options o = pendular_options_default();
+    pendular_nresult y;
+    pendular_error e;
+    pendular_status sx = pendular_solve(nc, &o, NULL, out, &e);
+    t->cases++;
+    check_finite(out, nc, "toroidal");
+    if (sx != PENDULAR_OK && sx != PENDULAR_ENOBRIDGE)
+        fail_msg("toroidal status %d at r=%.17g d=%.17g V=%.17g ta=%.17g tb=%.17g: %s", sx,
+                 nc->radius_ratio, nc->separation, nc->volume, nc->contact_angle_a,
+                 nc->contact_angle_b, e.message);
+    if (sx == PENDULAR_ENOBRIDGE) {
+        t->nobridge++;
+        check_no_bridge(nc);
+        return sx;
+    }
+    if (out->ruptured != (nc->separation > d_rup))
+        fail_msg("ruptured = %d at d = %.17g, D_rup = %.17g", out->ruptured, nc->separation, d_rup);
+    if (out->ruptured) {
+        t->ruptured++;
+        assert_true(out->force == 0.0);
+    } else {
+        t->solved++;
+    }
+    o.model = "toroidal-newton";
+    pendular_status sy = pendular_solve(nc, &o, NULL, &y, &e);
+    check_finite(&y, nc, "toroidal-newton");
+    if (sy != PENDULAR_OK) {
+        t->newton_failed++;
+        print_message("toroidal-newton failed at r=%.6g d=%.6g V=%.6g ta=%.4g tb=%.4g: %s\n",
+                      nc->radius_ratio, nc->separation, nc->volume, nc->contact_angle_a,
+                      nc->contact_angle_b, e.message);
+        return sx;
+    }
+    assert_int_equal(y.ruptured, out->ruptured);
+    double rd = rel_diff(out->force, y.force);
+    t->worst_agree = fmax(t->worst_agree, rd);
+    if (rd > 1e-10)
+        fail_msg("methods disagree by %.3g at r=%.17g d=%.17g V=%.17g ta=%.17g tb=%.17g", rd,
+                 nc->radius_ratio, nc->separation, nc->volume, nc->contact_angle_a,
+                 nc->contact_angle_b);
+    return sx;
+}
+
+/* check_line: continuity and monotonicity of F* along one d-line (the
+ * solved prefix; the line ends at the first ruptured or no-bridge point). */
+static void check_line(const double *d, const double *F, int n, const pendular_ncase *nc)
+{
+    int monotone = nc->volume <= 0.05 * pow(nc->radius_ratio, 3) &&
+                   nc->contact_angle_a + nc->contact_angle_b <= 120.0;
+    for (int i = 1; monotone && i < n; i++)
+        if (F[i] > F[i - 1] * (1 + 1e-12))
+            fail_msg("F* rises from %.17g to %.17g between d = %.6g and %.6g (r=%g V=%g ta=%g tb=%g)",
+                     F[i - 1], F[i], d[i - 1], d[i], nc->radius_ratio, nc->volume,
+                     nc->contact_angle_a, nc->contact_angle_b);
+    for (int i = 1; i + 1 < n; i++) {
+        double step = F[i] - F[i + 1], before = F[i - 1] - F[i];
+        double after = i + 2 < n ? F[i + 1] - F[i + 2] : before;
+        if (fabs(step) > 4.0 * fmax(fabs(before), fabs(after)) + 1e-12 * fabs(F[0]))
+            fail_msg("F* jumps by %.6g between d = %.6g and %.6g (neighbouring steps %.3g, %.3g; "
+                     "r=%g V=%g ta=%g tb=%g)",
+                     step, d[i], d[i + 1], before, after, nc->radius_ratio, nc->volume,
+                     nc->contact_angle_a, nc->contact_angle_b);
+    }
+}
+
+static void test_dense_grid(void **state)
+{
+    (void)state;
+    const double rs[] = {0.05, 0.1, 0.2, 0.35, 0.5, 0.667, 0.85, 1.0};
+    const double th[] = {0, 15, 30, 50, 70, 89};
+    tally t = {0};
+    for (size_t i = 0; i < 8; i++)
+        for (size_t a = 0; a < 6; a++)
+            for (size_t b = 0; b < 6; b++)
+                for (int v = 0; v < 8; v++) {
+                    pendular_ncase nc = {rs[i], 0, pow(10.0, -12.0 + v * 11.0 / 7.0), th[a], th[b]};
+                    double d_rup, dl[NLINE], Fl[NLINE];
+                    int nl = 0, open = 1;
+                    assert_int_equal(pendular_rupture_distance(&nc, NULL, &d_rup, NULL), 0);
+                    for (int k = 0; k < NLINE; k++) {
+                        pendular_nresult nr;
+                        nc.separation = 1.2 * d_rup * k / (NLINE - 1);
+                        pendular_status st = one_case(&nc, d_rup, &t, &nr);
+                        if (st != PENDULAR_OK || nr.ruptured) open = 0;
+                        if (open) {
+                            dl[nl] = nc.separation;
+                            Fl[nl++] = nr.force;
+                        }
+                    }
+                    check_line(dl, Fl, nl, &nc);
+                }
+    print_message("stress grid: %ld cases, %ld solved, %ld ruptured, %ld no toroidal bridge, "
+                  "%ld toroidal-newton failures, worst |dF/F| between methods %.3g\n",
+                  t.cases, t.solved, t.ruptured, t.nobridge, t.newton_failed, t.worst_agree);
+    assert_int_equal(t.newton_failed, 0);
+    assert_true(t.nobridge < t.cases / 10);
+}
+
+static void test_random_sample(void **state)
+{
+    (void)state;
+    tally t = {0};
+    for (int n = 0; n < 50000; n++) {
+        pendular_ncase nc = {0.05 + 0.95 * uniform(), 0, pow(10.0, -12.0 + 11.0 * uniform()),
+                             89.0 * uniform(), 89.0 * uniform()};
+        double d_rup;
+        pendular_nresult nr;
+        assert_int_equal(pendular_rupture_distance(&nc, NULL, &d_rup, NULL), 0);
+        nc.separation = 1.2 * d_rup * uniform();
+        if (one_case(&nc, d_rup, &t, &nr) != PENDULAR_OK || nr.ruptured) continue;
+        /* the same case in physical units, its swap, and at another scale */
+        double R = 2.5e-3, sig = 0.0421;
+        pendular_case c = {R, nc.radius_ratio * R, nc.separation * R, nc.volume * R * R * R,
+                           nc.contact_angle_a, nc.contact_angle_b, sig};
+        pendular_case sw = {c.radius_b, c.radius_a, c.separation, c.volume, c.contact_angle_b,
+                            c.contact_angle_a, sig};
+        pendular_result p, q;
+        assert_int_equal(pendular_force(&c, NULL, &p), PENDULAR_OK);
+        assert_int_equal(pendular_force(&sw, NULL, &q), PENDULAR_OK);
+        assert_true(p.force == q.force && p.filling_angle_a == q.filling_angle_b);
+        double k = 7.3e-7 / R;
+        pendular_case s = {c.radius_a * k, c.radius_b * k, c.separation * k,
+                           c.volume * k * k * k, c.contact_angle_a, c.contact_angle_b, 0.0733};
+        assert_int_equal(pendular_force(&s, NULL, &q), PENDULAR_OK);
+        double rd = rel_diff(p.force_normalised, q.force_normalised);
+        t.worst_scale = fmax(t.worst_scale, rd);
+        if (rd > 1e-10)
+            fail_msg("scale changes F* by %.3g at r=%.17g d=%.17g V=%.17g ta=%.17g tb=%.17g", rd,
+                     nc.radius_ratio, nc.separation, nc.volume, nc.contact_angle_a,
+                     nc.contact_angle_b);
+    }
+    print_message("random sample: %ld cases, %ld solved, %ld ruptured, %ld no toroidal bridge, "
+                  "%ld toroidal-newton failures, worst |dF/F| between methods %.3g, worst |dF*/F*| "
+                  "under a change of scale %.3g\n",
+                  t.cases, t.solved, t.ruptured, t.nobridge, t.newton_failed, t.worst_agree,
+                  t.worst_scale);
+    assert_int_equal(t.newton_failed, 0);
+    assert_true(t.nobridge < t.cases / 20);
+}
+
+/* young-laplace (when built) on a sparse grid: finite outputs, and only "ok",
+ * "ruptured" or "no bridge" (beyond its stability limit).  Bridges up to
+ * V* = 0.05 r^3 (the range the model is validated on; larger ones are a
+ * known gap, see README). */
+static void test_young_laplace_sparse(void **state)
+{
+    (void)state;
+    if (!pendular_model_known("young-laplace")) skip();
+    const double rs[] = {0.05, 0.3, 0.667, 1.0}, th[] = {0, 40, 89};
+    long n = 0, ok = 0, nob = 0;
+    for (size_t i = 0; i < 4; i++)
+        for (size_t a = 0; a < 3; a++)
+            for (size_t b = 0; b < 3; b++)
+                for (int v = 0; v < 4; v++)
+                    for (int k = 0; k < 5; k++) {
+                        pendular_ncase nc = {rs[i], 0, pow(10.0, -9.0 + v * 8.0 / 3.0), th[a], th[b]};
+                        pendular_options o = pendular_options_default();
+                        pendular_nresult nr;
+                        pendular_error e;
+                        double d_rup;
+                        o.model = "young-laplace";
+                        assert_int_equal(pendular_rupture_distance(&nc, NULL, &d_rup, NULL), 0);
+                        nc.separation = 1.2 * d_rup * k / 4.0;
+                        if (nc.volume > 0.05 * pow(nc.radius_ratio, 3)) continue;
+                        pendular_status st = pendular_solve(&nc, &o, NULL, &nr, &e);
+                        check_finite(&nr, &nc, "young-laplace");
+                        n++;
+                        if (st == PENDULAR_OK) ok++;
+                        else if (st == PENDULAR_ENOBRIDGE) nob++;
+                        else
+                            fail_msg("young-laplace status %d at r=%g d=%g V=%g ta=%g tb=%g: %s", st,
+                                     nc.radius_ratio, nc.separation, nc.volume, nc.contact_angle_a,
+                                     nc.contact_angle_b, e.message);
+                    }
+    print_message("young-laplace sparse grid: %ld cases, %ld ok or ruptured, %ld no bridge\n", n,
+                  ok, nob);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_dense_grid),
+        cmocka_unit_test(test_random_sample),
+        cmocka_unit_test(test_young_laplace_sparse),
+    };
+    return cmocka_run_group_tests_name("stress", tests, NULL, NULL);
+}
