@@ -109,6 +109,26 @@ static void emit_value(json_t *v, int ind, FILE *f)
         emit(v, ind + 2, f);
     } else if (json_is_string(v)) {
         emit_string(json_string_value(v), ind, f);
+    } else if (json_is_real(v)) {
+        /* The shortest of 15, 16, 17 significant digits that reads back. */
+        char buf[40];
+        double x = json_real_value(v);
+        for (int prec = 15; prec <= 17; prec++) {
+            snprintf(buf, sizeof buf, "%.*g", prec, x);
+            if (strtod(buf, NULL) == x) break;
+        }
+        /* A '.' in the mantissa, so YAML 1.1 parsers read a float too. */
+        char *e = strpbrk(buf, "eE");
+        if (!strchr(buf, '.') && !strchr(buf, 'n')) {
+            if (e) {
+                memmove(e + 2, e, strlen(e) + 1);
+                e[0] = '.';
+                e[1] = '0';
+            } else {
+                strcat(buf, ".0");
+            }
+        }
+        fprintf(f, " %s\n", buf);
     } else {
         char *s = json_dumps(v, JSON_ENCODE_ANY | JSON_COMPACT | JSON_REAL_PRECISION(17));
         fprintf(f, " %s\n", s ? s : "null");

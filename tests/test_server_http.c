@@ -457,8 +457,8 @@ static void test_log_lines(void **state)
 /* test_examples: replay every api/examples/ (one JSON file each) ({"request": {method,
  * path, [headers], [body]}, "response": {status, [body]}}) against the
  * daemon without a cache; numbers must agree to 1e-9 relative (the solver
- * may improve), strings and booleans exactly, and every documented key must
- * be there. */
+ * may improve), strings and booleans exactly, and every key of the example
+ * must be there (iterations, residual, cached and messages not compared). */
 static void compare_json(json_t *want, json_t *got, const char *where)
 {
     if (json_is_number(want)) {
@@ -472,7 +472,11 @@ static void compare_json(json_t *want, json_t *got, const char *where)
             snprintf(w, sizeof w, "%s.%s", where, k);
             json_t *g = json_object_get(got, k);
             if (!g) fail_msg("%s: missing", w);
-            if (strcmp(k, "cached") == 0 || strcmp(k, "message") == 0) continue;
+            /* Not compared: the cache state, prose, and solver internals
+             * (iteration counts and residuals change with the solver). */
+            if (strcmp(k, "cached") == 0 || strcmp(k, "message") == 0 ||
+                strcmp(k, "iterations") == 0 || strcmp(k, "residual") == 0)
+                continue;
             compare_json(v, g, w);
         }
     } else if (json_is_array(want)) {

@@ -1,0 +1,938 @@
+openapi: "3.1.0"
+info:
+  title: "pendulard — capillary bridge forces between two spheres"
+  version: "1.0.0"
+  description: |-
+    pendulard serves libpendular over HTTP/JSON: capillary (liquid-bridge) forces between two spheres in the pendular regime, for non-perfectly wettable particles (the toroidal approximation of the seed paper, and the other models registered in the library).
+
+    Units: SI everywhere (m, m^3, N, N/m, Pa), angles in degrees. Force is attractive-positive; pressure_difference is p_liquid - p_gas (negative: suction). The caller's a/b labels are kept in every output.
+
+    Errors: every error body is {"error": {"code", "message", "field"?}}. 400 invalid_json | unknown_field | missing_field | wrong_type | invalid_input; 404 not_found; 405 method_not_allowed (with Allow); 413 payload_too_large (body over 64 KiB); 415 unsupported_media_type; 422 no_bridge | not_converged | not_supported. Nothing a client sends yields a 5xx; 500 internal_error means a server fault.
+
+    Cache: results are cached in SQLite by their NORMALISED parameters. The library normalises the case (larger sphere first, lengths / R_max, volume / R_max^3); r, d*, V*, theta_a, theta_b are then rounded to 12 significant digits (-0.0 taken as +0.0) and the solve runs on the rounded values, so a request whose every length is multiplied by k, its volume by k^3 and sigma by s is a cache hit (cached: true) and its F* is bit-identical to the first answer and to a fresh solve. Exchanging the labels a and b (with their angles) is a hit too. The key also holds the model, the rupture criterion, tolerance, increments and the solver version; curves add the normalised range, points and spacing. Two requests whose normalised values differ only beyond the 12th digit share one answer (relative differences of 1e-12, far below the model's accuracy); two whose last-bit noise straddles a rounding boundary merely miss. At r = 1 exactly, exchanging the labels is a different key (still the same answer). The X-Cache response header says hit or miss.
+servers:
+  -
+    url: "http://127.0.0.1:8080"
+    description: "default: loopback only"
+paths:
+  /force:
+    post:
+      operationId: force
+      summary: One capillary force
+      description: "Validate, normalise, look the canonical key up in the cache, solve on a miss, rescale into the caller's units and labels."
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              "$ref": "#/components/schemas/ForceRequest"
+            examples:
+              force_basic:
+                summary: "The paper's section 5 spheres (R_A = 2.381 mm, R_B = 1.588 mm), theta = 20 deg, 10 um gap"
+                value:
+                  radius_a: 0.002381
+                  radius_b: 0.001588
+                  separation: 1.0e-05
+                  volume: 1.32e-11
+                  contact_angle: 20
+                  surface_tension: 0.0206
+              force_two_angles:
+                summary: "Different angles per sphere; b is the larger sphere (normalised.swapped); Newton method; the model's own rupture limit"
+                value:
+                  radius_a: 1.9e-05
+                  radius_b: 3.5e-05
+                  separation: 2.0e-07
+                  volume: 1.2e-18
+                  contact_angle_a: 10
+                  contact_angle_b: 25
+                  surface_tension: 0.0275
+                  model: toroidal-newton
+                  rupture: model
+                  increments: 8
+              force_ruptured:
+                summary: "A gap beyond the Lian rupture distance: force 0, ruptured true"
+                value:
+                  radius_a: 0.001
+                  radius_b: 0.001
+                  separation: 0.0005
+                  volume: 1.0e-12
+                  contact_angle: 10
+                  surface_tension: 0.072
+      responses:
+        "200":
+          description: The force.
+          headers:
+            X-Cache:
+              "$ref": "#/components/headers/X-Cache"
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/ForceResponse"
+              examples:
+                force_basic:
+                  summary: "The paper's section 5 spheres (R_A = 2.381 mm, R_B = 1.588 mm), theta = 20 deg, 10 um gap"
+                  value:
+                    force: 0.00018153910559875824
+                    force_normalised: 1.178131323647319
+                    force_tension: 4.194249653263965e-05
+                    force_pressure: 0.0001395966090661186
+                    pressure_difference: -423.16585663063796
+                    ruptured: false
+                    status: ok
+                    rupture_distance: 0.00027758106610091266
+                    rupture_criterion: lian
+                    filling_angle_a: 8.362063298418208
+                    filling_angle_b: 12.49721807455771
+                    neck_radius: 0.00032404639071768356
+                    meridian_radius: 4.2322650513270176e-05
+                    centre_x: 0.0023929295888230357
+                    centre_y: 0.0003663690412309537
+                    model: toroidal
+                    cached: false
+                    normalised:
+                      radius_ratio: 0.666946661067
+                      separation: 0.00419991600168
+                      volume: 0.000977902924651
+                      contact_angle_a: 20.0
+                      contact_angle_b: 20.0
+                      swapped: false
+                    solver:
+                      iterations: 8
+                      residual: 1.3322676295501878e-15
+                force_two_angles:
+                  summary: "Different angles per sphere; b is the larger sphere (normalised.swapped); Newton method; the model's own rupture limit"
+                  value:
+                    force: 1.0289350815355943e-06
+                    force_normalised: 0.340280736305563
+                    force_tension: 2.1677374164570422e-07
+                    force_pressure: 8.121613398898899e-07
+                    pressure_difference: -164249.56064831637
+                    ruptured: false
+                    status: ok
+                    rupture_distance: 2.767908962743101e-06
+                    rupture_criterion: model
+                    filling_angle_a: 4.123542041653794
+                    filling_angle_b: 2.1856198542106635
+                    neck_radius: 1.2545677278341555e-06
+                    meridian_radius: 1.4771488192888567e-07
+                    centre_x: 1.909406483923588e-05
+                    centre_y: 1.4022826097630412e-06
+                    model: toroidal-newton
+                    cached: false
+                    normalised:
+                      radius_ratio: 0.542857142857
+                      separation: 0.00571428571429
+                      volume: 2.79883381924e-05
+                      contact_angle_a: 25.0
+                      contact_angle_b: 10.0
+                      swapped: true
+                    solver:
+                      iterations: 32
+                      residual: 4.8600300308932975e-14
+                force_ruptured:
+                  summary: "A gap beyond the Lian rupture distance: force 0, ruptured true"
+                  value:
+                    force: 0.0
+                    force_normalised: 0.0
+                    force_tension: 0.0
+                    force_pressure: 0.0
+                    pressure_difference: 0.0
+                    ruptured: true
+                    status: ruptured
+                    rupture_distance: 0.00010872664625997165
+                    rupture_criterion: lian
+                    filling_angle_a: 0.0
+                    filling_angle_b: 0.0
+                    neck_radius: 0.0
+                    meridian_radius: 0.0
+                    centre_x: 0.0
+                    centre_y: 0.0
+                    model: toroidal
+                    cached: false
+                    normalised:
+                      radius_ratio: 1.0
+                      separation: 0.5
+                      volume: 0.001
+                      contact_angle_a: 10.0
+                      contact_angle_b: 10.0
+                      swapped: false
+                    solver:
+                      iterations: 0
+                      residual: 0.0
+        "400":
+          description: Malformed JSON (invalid_json), an unknown field (unknown_field), a missing one (missing_field), a mistyped one (wrong_type) or an out-of-range value (invalid_input, with field).
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+              examples:
+                error_unknown_field:
+                  summary: A typo in a field name is rejected by name
+                  value:
+                    error:
+                      code: unknown_field
+                      message: "unknown field \"volumne\""
+                      field: volumne
+                error_out_of_range:
+                  summary: An out-of-range value names its field
+                  value:
+                    error:
+                      code: invalid_input
+                      message: "volume must be a finite number > 0 m^3"
+                      field: volume
+        "405":
+          description: "Wrong method; the Allow header lists the right one."
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+        "413":
+          description: Body over 65536 bytes (payload_too_large).
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+        "415":
+          description: Content-Type is not application/json (unsupported_media_type).
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+              examples:
+                error_media_type:
+                  summary: A body that is not declared as JSON (415)
+                  value:
+                    error:
+                      code: unsupported_media_type
+                      message: Content-Type must be application/json (got text/plain)
+        "422":
+          description: "A valid case the solver cannot do: no_bridge (the model admits no bridge of this volume at this separation), not_converged (iteration cap, or a non-finite value inside a solve), not_supported (e.g. rupture \"model\" for a model without its own limit)."
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+              examples:
+                error_no_bridge:
+                  summary: The model admits no bridge for this case (422)
+                  value:
+                    error:
+                      code: no_bridge
+                      message: the volume is too large for a toroidal bridge at this separation
+                      field: volume
+        "404":
+          description: "Unknown path (not_found); applies to every path not listed here."
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+              examples:
+                error_not_found:
+                  summary: An unknown path (404)
+                  value:
+                    error:
+                      code: not_found
+                      message: no such endpoint
+  /curve:
+    post:
+      operationId: curve
+      summary: Force against separation
+      description: "The same case fields as /force without separation, plus the range. Each point is warm-started from the previous one. With Accept: text/csv the points come as CSV (header row separation,force,force_normalised,ruptured,status; a failed point has empty forces)."
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              "$ref": "#/components/schemas/CurveRequest"
+            examples:
+              curve_basic:
+                summary: Five points from contact to the rupture distance
+                value:
+                  radius_a: 0.002381
+                  radius_b: 0.001588
+                  volume: 1.32e-11
+                  contact_angle: 20
+                  surface_tension: 0.0206
+                  points: 5
+              curve_log:
+                summary: Log-spaced points over an explicit range
+                value:
+                  radius_a: 0.001
+                  radius_b: 0.0005
+                  volume: 1.0e-12
+                  contact_angle: 30
+                  surface_tension: 0.072
+                  separation_min: 1.0e-07
+                  separation_max: 0.0001
+                  points: 4
+                  spacing: log
+      responses:
+        "200":
+          description: The curve.
+          headers:
+            X-Cache:
+              "$ref": "#/components/headers/X-Cache"
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/CurveResponse"
+              examples:
+                curve_basic:
+                  summary: Five points from contact to the rupture distance
+                  value:
+                    points:
+                      -
+                        separation: 0
+                        force: 0.0002090074882097097
+                        force_normalised: 1.356392430845991
+                        ruptured: false
+                        status: ok
+                      -
+                        separation: 6.939526652522817e-05
+                        force: 6.716167390297226e-05
+                        force_normalised: 0.43585800157329596
+                        ruptured: false
+                        status: ok
+                      -
+                        separation: 0.00013879053305045633
+                        force: 2.7507315943803146e-05
+                        force_normalised: 0.17851377220335646
+                        ruptured: false
+                        status: ok
+                      -
+                        separation: 0.00020818579957568447
+                        force: 1.512378699647963e-05
+                        force_normalised: 0.09814858971545211
+                        ruptured: false
+                        status: ok
+                      -
+                        separation: 0.00027758106610091266
+                        force: 9.641978822813478e-06
+                        force_normalised: 0.06257339010035512
+                        ruptured: false
+                        status: ok
+                    rupture_distance: 0.00027758106610091266
+                    rupture_criterion: lian
+                    model: toroidal
+                    normalised:
+                      radius_ratio: 0.666946661067
+                      volume: 0.000977902924651
+                      contact_angle_a: 20
+                      contact_angle_b: 20
+                      swapped: false
+                      rupture_distance: 0.11658171612806076
+                    cached: false
+                curve_log:
+                  summary: Log-spaced points over an explicit range
+                  value:
+                    points:
+                      -
+                        separation: 1.0000000000000001e-07
+                        force: 0.00022825397095206643
+                        force_normalised: 1.0091041043715352
+                        ruptured: false
+                        status: ok
+                      -
+                        separation: 9.999999999999997e-07
+                        force: 0.00022278745597449583
+                        force_normalised: 0.984936802144695
+                        ruptured: false
+                        status: ok
+                      -
+                        separation: 9.999999999999999e-06
+                        force: 0.00016831687020152662
+                        force_normalised: 0.7441239416202752
+                        ruptured: false
+                        status: ok
+                      -
+                        separation: 0.0001
+                        force: 1.8242371146318203e-05
+                        force_normalised: 0.08064898726815298
+                        ruptured: false
+                        status: ok
+                    rupture_distance: 0.00012617993877991494
+                    rupture_criterion: lian
+                    model: toroidal
+                    normalised:
+                      radius_ratio: 0.5
+                      volume: 0.001
+                      contact_angle_a: 30
+                      contact_angle_b: 30
+                      swapped: false
+                      rupture_distance: 0.12617993877991493
+                    cached: false
+            text/csv:
+              schema:
+                type: string
+              example: |
+                separation,force,force_normalised,ruptured,status
+                0,0.00020900748820970971,1.3563924308459909,false,ok
+                6.9395266525228166e-05,6.7161673902972247e-05,0.43585800157329591,false,ok
+        "400":
+          description: Malformed JSON (invalid_json), an unknown field (unknown_field), a missing one (missing_field), a mistyped one (wrong_type) or an out-of-range value (invalid_input, with field).
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+              examples:
+                error_unknown_field:
+                  summary: A typo in a field name is rejected by name
+                  value:
+                    error:
+                      code: unknown_field
+                      message: "unknown field \"volumne\""
+                      field: volumne
+                error_out_of_range:
+                  summary: An out-of-range value names its field
+                  value:
+                    error:
+                      code: invalid_input
+                      message: "volume must be a finite number > 0 m^3"
+                      field: volume
+        "405":
+          description: "Wrong method; the Allow header lists the right one."
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+        "413":
+          description: Body over 65536 bytes (payload_too_large).
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+        "415":
+          description: Content-Type is not application/json (unsupported_media_type).
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+              examples:
+                error_media_type:
+                  summary: A body that is not declared as JSON (415)
+                  value:
+                    error:
+                      code: unsupported_media_type
+                      message: Content-Type must be application/json (got text/plain)
+        "422":
+          description: "A valid case the solver cannot do: no_bridge (the model admits no bridge of this volume at this separation), not_converged (iteration cap, or a non-finite value inside a solve), not_supported (e.g. rupture \"model\" for a model without its own limit)."
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+              examples:
+                error_no_bridge:
+                  summary: The model admits no bridge for this case (422)
+                  value:
+                    error:
+                      code: no_bridge
+                      message: the volume is too large for a toroidal bridge at this separation
+                      field: volume
+  /health:
+    get:
+      operationId: health
+      summary: Liveness and versions
+      responses:
+        "200":
+          description: Alive.
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Health"
+              examples:
+                health:
+                  summary: Liveness
+                  value:
+                    status: ok
+                    version: "1.0.0"
+        "405":
+          description: "Wrong method; the Allow header lists the right one."
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+  /openapi.json:
+    get:
+      operationId: openapi
+      summary: This document, as JSON
+      responses:
+        "200":
+          description: The OpenAPI 3.1 document.
+          content:
+            application/json:
+              schema:
+                type: object
+        "405":
+          description: "Wrong method; the Allow header lists the right one."
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+  /metrics:
+    get:
+      operationId: metrics
+      summary: Prometheus metrics
+      description: "Text exposition format: pendulard_requests_total{endpoint,status}, pendulard_cache_enabled, pendulard_cache_hits_total, pendulard_cache_misses_total, pendulard_cache_stored_total, pendulard_cache_dropped_total, pendulard_cache_errors_total, and the histogram pendulard_solve_seconds (cache misses only)."
+      responses:
+        "200":
+          description: Metrics.
+          content:
+            text/plain:
+              schema:
+                type: string
+        "405":
+          description: "Wrong method; the Allow header lists the right one."
+          content:
+            application/json:
+              schema:
+                "$ref": "#/components/schemas/Error"
+components:
+  schemas:
+    ForceRequest:
+      type: object
+      description: One physical case. Unknown fields are rejected (400 unknown_field).
+      additionalProperties: false
+      properties:
+        separation:
+          type: number
+          description: "Surface-to-surface gap, m, >= 0."
+          minimum: 0
+          examples:
+            - 1.0e-05
+        radius_a:
+          type: number
+          description: "Radius of sphere a, m. Either sphere may be the larger; outputs keep these labels."
+          exclusiveMinimum: 0
+          examples:
+            - 0.002381
+        radius_b:
+          type: number
+          description: Radius of sphere b, m.
+          exclusiveMinimum: 0
+          examples:
+            - 0.001588
+        volume:
+          type: number
+          description: "Liquid volume of the bridge, m^3. V/R_max^3 must lie in [1e-15, 1]."
+          exclusiveMinimum: 0
+          examples:
+            - 1.32e-11
+        contact_angle:
+          type: number
+          description: "Contact angle on both spheres, degrees, 0 <= theta < 90. Give this OR both contact_angle_a and contact_angle_b."
+          minimum: 0
+          exclusiveMaximum: 90
+        contact_angle_a:
+          type: number
+          description: "Contact angle on sphere a, degrees, 0 <= theta < 90 (with contact_angle_b)."
+          minimum: 0
+          exclusiveMaximum: 90
+        contact_angle_b:
+          type: number
+          description: "Contact angle on sphere b, degrees, 0 <= theta < 90 (with contact_angle_a)."
+          minimum: 0
+          exclusiveMaximum: 90
+        surface_tension:
+          type: number
+          description: Surface tension of the liquid, N/m.
+          exclusiveMinimum: 0
+          examples:
+            - 0.0206
+        model:
+          type: string
+          default: toroidal
+          description: "Physics model, by name: any model of the running build (GET /health lists them; e.g. \"toroidal\", \"toroidal-newton\", \"young-laplace\", \"willett\", \"rabinovich\"). An unknown name is a 400 whose message lists the known ones."
+        rupture:
+          type: string
+          enum:
+            - lian
+            - model
+          default: lian
+          description: "Rupture criterion: \"lian\" (Lian et al. 1993, D_rup = (1 + theta_mean/2) V^(1/3), theta_mean the mean angle in radians) or \"model\" (the model's own existence limit; a model without one gives 422 not_supported). Beyond the rupture distance the force is 0 and ruptured is true."
+        tolerance:
+          type: number
+          description: "Relative tolerance of the solve, in (0, 1). Omitted: the model's default (1e-12 for the toroidal models). Part of the cache key."
+        increments:
+          type: integer
+          minimum: 1
+          maximum: 1000
+          description: "toroidal-newton: number of contact-angle continuation steps (default 8). Part of the cache key."
+      required:
+        - radius_a
+        - radius_b
+        - separation
+        - volume
+        - surface_tension
+      oneOf:
+        -
+          required:
+            - contact_angle
+        -
+          required:
+            - contact_angle_a
+            - contact_angle_b
+    CurveRequest:
+      type: object
+      description: A physical case without separation, and the range of the curve.
+      additionalProperties: false
+      properties:
+        radius_a:
+          type: number
+          description: "Radius of sphere a, m. Either sphere may be the larger; outputs keep these labels."
+          exclusiveMinimum: 0
+          examples:
+            - 0.002381
+        radius_b:
+          type: number
+          description: Radius of sphere b, m.
+          exclusiveMinimum: 0
+          examples:
+            - 0.001588
+        volume:
+          type: number
+          description: "Liquid volume of the bridge, m^3. V/R_max^3 must lie in [1e-15, 1]."
+          exclusiveMinimum: 0
+          examples:
+            - 1.32e-11
+        contact_angle:
+          type: number
+          description: "Contact angle on both spheres, degrees, 0 <= theta < 90. Give this OR both contact_angle_a and contact_angle_b."
+          minimum: 0
+          exclusiveMaximum: 90
+        contact_angle_a:
+          type: number
+          description: "Contact angle on sphere a, degrees, 0 <= theta < 90 (with contact_angle_b)."
+          minimum: 0
+          exclusiveMaximum: 90
+        contact_angle_b:
+          type: number
+          description: "Contact angle on sphere b, degrees, 0 <= theta < 90 (with contact_angle_a)."
+          minimum: 0
+          exclusiveMaximum: 90
+        surface_tension:
+          type: number
+          description: Surface tension of the liquid, N/m.
+          exclusiveMinimum: 0
+          examples:
+            - 0.0206
+        model:
+          type: string
+          default: toroidal
+          description: "Physics model, by name: any model of the running build (GET /health lists them; e.g. \"toroidal\", \"toroidal-newton\", \"young-laplace\", \"willett\", \"rabinovich\"). An unknown name is a 400 whose message lists the known ones."
+        rupture:
+          type: string
+          enum:
+            - lian
+            - model
+          default: lian
+          description: "Rupture criterion: \"lian\" (Lian et al. 1993, D_rup = (1 + theta_mean/2) V^(1/3), theta_mean the mean angle in radians) or \"model\" (the model's own existence limit; a model without one gives 422 not_supported). Beyond the rupture distance the force is 0 and ruptured is true."
+        tolerance:
+          type: number
+          description: "Relative tolerance of the solve, in (0, 1). Omitted: the model's default (1e-12 for the toroidal models). Part of the cache key."
+        increments:
+          type: integer
+          minimum: 1
+          maximum: 1000
+          description: "toroidal-newton: number of contact-angle continuation steps (default 8). Part of the cache key."
+        separation_min:
+          type: number
+          description: "First separation, m, >= 0."
+          minimum: 0
+          default: 0
+        separation_max:
+          type: number
+          description: "Last separation, m, > separation_min. Omitted: the rupture distance of the criterion in use."
+          exclusiveMinimum: 0
+        points:
+          type: integer
+          minimum: 2
+          maximum: 10001
+          default: 101
+          description: Number of points, both ends included.
+        spacing:
+          type: string
+          enum:
+            - linear
+            - log
+          default: linear
+          description: "Point spacing. \"log\" with separation_min = 0 puts the first point at 0 and spaces the other points logarithmically from separation_max*1e-6."
+      required:
+        - radius_a
+        - radius_b
+        - volume
+        - surface_tension
+      oneOf:
+        -
+          required:
+            - contact_angle
+        -
+          required:
+            - contact_angle_a
+            - contact_angle_b
+    ForceResponse:
+      type: object
+      description: "One capillary force, SI units, in the caller's a/b labels."
+      properties:
+        force:
+          type: number
+          description: Capillary force, N, attractive positive (0 when ruptured).
+        force_normalised:
+          type: number
+          description: "F* = F / (pi R_max sigma), eqs. 5-6 of the paper."
+        force_tension:
+          type: number
+          description: Surface-tension part of eq. 3, N.
+        force_pressure:
+          type: number
+          description: Pressure part of eq. 3, N (positive when the liquid is in suction).
+        pressure_difference:
+          type: number
+          description: "Laplace pressure difference p_liquid - p_gas, Pa; negative means suction."
+        ruptured:
+          type: boolean
+          description: true if the separation is beyond the rupture distance (no solve is run).
+        status:
+          type: string
+          enum:
+            - ok
+            - ruptured
+        rupture_distance:
+          type: number
+          description: Rupture distance of the criterion in use, m.
+        rupture_criterion:
+          type: string
+          enum:
+            - lian
+            - model
+        filling_angle_a:
+          type: number
+          description: "Half-filling angle on the caller's sphere a, degrees."
+        filling_angle_b:
+          type: number
+          description: "Half-filling angle on the caller's sphere b, degrees."
+        neck_radius:
+          type: number
+          description: "Radius of the bridge's neck (gorge), m."
+        meridian_radius:
+          type: number
+          description: Radius rho of the circular meridian, m.
+        centre_x:
+          type: number
+          description: "Meridian circle centre along the axis from the centre of the caller's sphere a towards b, m."
+        centre_y:
+          type: number
+          description: "Meridian circle centre's distance from the axis, m."
+        model:
+          type: string
+        normalised:
+          "$ref": "#/components/schemas/Normalised"
+        solver:
+          type: object
+          properties:
+            iterations:
+              type: integer
+              description: Solver iterations (all increments).
+            residual:
+              type: number
+              description: Final relative residual (model-specific).
+          required:
+            - iterations
+            - residual
+        cached:
+          type: boolean
+          description: true if the normalised result came from the cache (the numbers are bit-identical to a fresh solve).
+      required:
+        - force
+        - force_normalised
+        - force_tension
+        - force_pressure
+        - pressure_difference
+        - ruptured
+        - status
+        - rupture_distance
+        - rupture_criterion
+        - filling_angle_a
+        - filling_angle_b
+        - neck_radius
+        - meridian_radius
+        - centre_x
+        - centre_y
+        - model
+        - normalised
+        - solver
+        - cached
+    Normalised:
+      type: object
+      description: "The normalised inputs that were solved, in the paper's order: index a is the LARGER sphere (radius 1), lengths / R_max, volume / R_max^3, each rounded to 12 significant digits (the cache key; see the cache section of info.description)."
+      properties:
+        radius_ratio:
+          type: number
+          description: "r = R_min / R_max, in (0, 1]."
+        separation:
+          type: number
+          description: "d* = separation / R_max."
+        volume:
+          type: number
+          description: "V* = V / R_max^3."
+        contact_angle_a:
+          type: number
+          description: Angle on the larger sphere, degrees.
+        contact_angle_b:
+          type: number
+          description: Angle on the smaller sphere, degrees.
+        swapped:
+          type: boolean
+          description: "true if the caller's b is the larger sphere (so the normalised a is the caller's b)."
+      required:
+        - radius_ratio
+        - separation
+        - volume
+        - contact_angle_a
+        - contact_angle_b
+        - swapped
+    CurveResponse:
+      type: object
+      properties:
+        points:
+          type: array
+          items:
+            "$ref": "#/components/schemas/CurvePoint"
+        rupture_distance:
+          type: number
+          description: Rupture distance of the criterion in use, m.
+        rupture_criterion:
+          type: string
+          enum:
+            - lian
+            - model
+        model:
+          type: string
+        normalised:
+          type: object
+          description: "The normalised case (as in /force, without separation) and d*_rup."
+          properties:
+            radius_ratio:
+              type: number
+              description: "r = R_min / R_max, in (0, 1]."
+            volume:
+              type: number
+              description: "V* = V / R_max^3."
+            contact_angle_a:
+              type: number
+              description: Angle on the larger sphere, degrees.
+            contact_angle_b:
+              type: number
+              description: Angle on the smaller sphere, degrees.
+            swapped:
+              type: boolean
+              description: "true if the caller's b is the larger sphere (so the normalised a is the caller's b)."
+            rupture_distance:
+              type: number
+              description: "d*_rup = rupture_distance / R_max."
+        cached:
+          type: boolean
+      required:
+        - points
+        - rupture_distance
+        - rupture_criterion
+        - model
+        - normalised
+        - cached
+    CurvePoint:
+      type: object
+      properties:
+        separation:
+          type: number
+          description: Separation, m.
+        force:
+          type:
+            - number
+            - "null"
+          description: "Force, N (0 when ruptured; null when this point failed)."
+        force_normalised:
+          type:
+            - number
+            - "null"
+          description: "F* (null when this point failed)."
+        ruptured:
+          type: boolean
+        status:
+          type: string
+          enum:
+            - ok
+            - ruptured
+            - no_bridge
+            - not_converged
+          description: "A point the model cannot solve does not fail the request: it carries its error code and null forces."
+      required:
+        - separation
+        - force
+        - force_normalised
+        - ruptured
+        - status
+    Health:
+      type: object
+      properties:
+        status:
+          const: ok
+        version:
+          type: string
+          description: PENDULAR_VERSION.
+        solver_version:
+          type: integer
+          description: PENDULAR_SOLVER_VERSION (part of every cache key).
+        cache:
+          type: boolean
+          description: false when running without a cache (--no-cache, or a cache file that could not be used).
+        models:
+          type: array
+          items:
+            type: string
+          description: The model names this build accepts.
+      required:
+        - status
+        - version
+        - solver_version
+        - cache
+        - models
+    Error:
+      type: object
+      properties:
+        error:
+          type: object
+          properties:
+            code:
+              type: string
+              enum:
+                - invalid_json
+                - unknown_field
+                - missing_field
+                - wrong_type
+                - invalid_input
+                - not_found
+                - method_not_allowed
+                - unsupported_media_type
+                - payload_too_large
+                - no_bridge
+                - not_converged
+                - not_supported
+                - internal_error
+              description: "Machine-readable code; see info.description for the table."
+            message:
+              type: string
+              description: A complete sentence for people.
+            field:
+              type: string
+              description: The request field at fault, when there is one.
+          required:
+            - code
+            - message
+      required:
+        - error
+  headers:
+    X-Cache:
+      description: hit or miss (absent when running without a cache).
+      schema:
+        type: string
+        enum:
+          - hit
+          - miss
