@@ -20,6 +20,7 @@
 
 #define QUEUE_CAP 4096       /* pending puts; beyond this they are dropped */
 #define BATCH_DELAY_NS 2000000L /* the writer lets puts gather for 2 ms */
+#define KNOWN_MAX (4u << 20)    /* keys tracked in memory; beyond, no filter */
 
 typedef struct {
     uint64_t hash;
@@ -52,6 +53,16 @@ struct pd_cache {
     size_t head, tail; /* monotonic; [head, tail) pending */
     int stop;
 
+    /* The set of the 64-bit hashes of every key in the file or the queue
+     * (open addressing, 0 = empty), so a certain miss skips SQLite: most
+     * misses cost a hash probe instead of a ~5 us SELECT.  A hash collision
+     * only costs a SELECT; keys written by ANOTHER process after we opened
+     * are not in the set, so they are recomputed (never wrong). */
+    pthread_rwlock_t known_lk;
+    uint64_t *known;
+    size_t known_cap, known_n;
+    int known_on;
+
     atomic_uint_fast64_t hits, misses, stored, dropped, errors;
     atomic_int logged; /* one log line for runtime SQLite errors */
 };
@@ -62,6 +73,77 @@ static uint64_t fnv1a(const char *s)
     uint64_t h = 1469598103934665603ull;
     for (; *s; s++) h = (h ^ (unsigned char)*s) * 1099511628211ull;
     return h;
+}
+
+/* known_insert: add h to the set (caller holds the write lock); grows the
+ * table at half load; turns the filter off past KNOWN_MAX or on no memory. */
+static void known_insert(pd_cache *c, uint64_t h)
+{
+    if (!c->known_on) return;
+    if (h == 0) h = 1;
+    if (2 * (c->known_n + 1) > c->known_cap) {
+        size_t cap = c->known_cap ? c->known_cap * 2 : 4096;
+        uint64_t *t = c->known_n < KNOWN_MAX ? calloc(cap, sizeof *t) : NULL;
+        if (!t) {
+            c->known_on = 0;
+            free(c->known);
+            c->known = NULL;
+            return;
+        }
+        for (size_t i = 0; i < c->known_cap; i++) {
+            uint64_t v = c->known[i];
+            if (!v) continue;
+            size_t j = (size_t)v & (cap - 1);
+            while (t[j]) j = (j + 1) & (cap - 1);
+            t[j] = v;
+        }
+        free(c->known);
+        c->known = t;
+        c->known_cap = cap;
+    }
+    size_t j = (size_t)h & (c->known_cap - 1);
+    while (c->known[j] && c->known[j] != h) j = (j + 1) & (c->known_cap - 1);
+    if (!c->known[j]) {
+        c->known[j] = h;
+        c->known_n++;
+    }
+}
+
+/* known_maybe: 0 if key hash h is certainly not stored, else 1. */
+static int known_maybe(pd_cache *c, uint64_t h)
+{
+    int maybe = 1;
+    if (h == 0) h = 1;
+    pthread_rwlock_rdlock(&c->known_lk);
+    if (c->known_on && c->known_cap == 0) {
+        maybe = 0; /* an empty set */
+    } else if (c->known_on) {
+        size_t j = (size_t)h & (c->known_cap - 1);
+        while (c->known[j] && c->known[j] != h) j = (j + 1) & (c->known_cap - 1);
+        maybe = c->known[j] != 0;
+    }
+    pthread_rwlock_unlock(&c->known_lk);
+    return maybe;
+}
+
+static uint64_t fnv1a(const char *s);
+
+/* known_load: fill the set from the file's keys (at open). */
+static void known_load(pd_cache *c)
+{
+    sqlite3_stmt *st = NULL;
+    c->known_on = 1;
+    if (sqlite3_prepare_v2(c->wdb, "SELECT key FROM cache", -1, &st, NULL) != SQLITE_OK) {
+        c->known_on = 0;
+        return;
+    }
+    int rc;
+    while (c->known_on && (rc = sqlite3_step(st)) == SQLITE_ROW) {
+        const unsigned char *k = sqlite3_column_text(st, 0);
+        if (k) known_insert(c, fnv1a((const char *)k));
+    }
+    if (c->known_on && rc != SQLITE_DONE) c->known_on = 0;
+    sqlite3_finalize(st);
 }
 
 /* log_runtime_error: count an SQLite error and log the first one. */
@@ -185,6 +267,7 @@ pd_cache *pd_cache_open(const char *path, int nreaders)
     c->nreaders = nreaders < 1 ? 1 : nreaders;
     c->readers = calloc((size_t)c->nreaders, sizeof *c->readers);
     pthread_mutex_init(&c->qmu, NULL);
+    pthread_rwlock_init(&c->known_lk, NULL);
     pthread_cond_init(&c->qcv, NULL);
     pthread_cond_init(&c->donecv, NULL);
     for (int i = 0; i < c->nreaders && c->readers; i++)
@@ -198,6 +281,7 @@ pd_cache *pd_cache_open(const char *path, int nreaders)
                 sqlite3_errmsg(c->wdb));
         goto err;
     }
+    known_load(c);
     for (int i = 0; i < c->nreaders; i++) {
         reader *r = &c->readers[i];
         r->db = open_conn(path, 0, 200);
@@ -240,6 +324,8 @@ void pd_cache_close(pd_cache *c)
     sqlite3_finalize(c->ins);
     sqlite3_close(c->wdb); /* the last close checkpoints and removes the WAL */
     pthread_mutex_destroy(&c->qmu);
+    pthread_rwlock_destroy(&c->known_lk);
+    free(c->known);
     pthread_cond_destroy(&c->qcv);
     pthread_cond_destroy(&c->donecv);
     free(c->readers);
@@ -307,9 +393,11 @@ static int db_get(pd_cache *c, const char *key, void **blob, size_t *len)
 /* pd_cache_get: see cache.h.  Queue first, then SQLite (see the top). */
 int pd_cache_get(pd_cache *c, const char *key, void **blob, size_t *len)
 {
+    uint64_t h = fnv1a(key);
     *blob = NULL;
     *len = 0;
-    int hit = queue_get(c, key, fnv1a(key), blob, len) || db_get(c, key, blob, len);
+    int hit = known_maybe(c, h) &&
+              (queue_get(c, key, h, blob, len) || db_get(c, key, blob, len));
     atomic_fetch_add(hit ? &c->hits : &c->misses, 1);
     return hit;
 }
@@ -327,6 +415,9 @@ void pd_cache_put(pd_cache *c, const char *key, const void *blob, size_t len)
     }
     c->queue[c->tail % QUEUE_CAP] = e;
     c->tail++;
+    pthread_rwlock_wrlock(&c->known_lk);
+    known_insert(c, e.hash);
+    pthread_rwlock_unlock(&c->known_lk);
     pthread_cond_signal(&c->qcv);
     pthread_mutex_unlock(&c->qmu);
     return;

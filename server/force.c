@@ -7,6 +7,7 @@
  * into the caller's units and labels with pendular_rescale (pure arithmetic,
  * so a cached answer is bit-identical to a fresh one).
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -55,51 +56,55 @@ static int solve_cached(const pd_context *ctx, const pendular_ncase *nc,
     return 0;
 }
 
-/* build_reply: the 200 JSON of a physical result.  Returns NULL on a build
- * failure (a non-finite number, no memory). */
-static json_t *build_reply(const pendular_result *r, const pendular_ncase *nc, int swapped,
-                           int cached)
+/* build_reply: the 200 JSON of a physical result, written with snprintf
+ * ("%.17g", so every double round-trips) rather than through a jansson tree:
+ * this is the hot path of the service, and the tree plus its serialiser cost
+ * several times the solve.  Returns a malloc'd NUL-terminated body with its
+ * length in *len, or NULL (a non-finite number, which the library promises
+ * never to produce, or no memory). */
+static char *build_reply(const pendular_result *r, const pendular_ncase *nc, int swapped,
+                         int cached, size_t *len)
 {
-    json_t *o = json_object(), *n = json_object(), *s = json_object();
-    int bad = !o || !n || !s;
-    if (!bad) {
-        bad |= pd_set_real(o, "force", r->force);
-        bad |= pd_set_real(o, "force_normalised", r->force_normalised);
-        bad |= pd_set_real(o, "force_tension", r->force_tension);
-        bad |= pd_set_real(o, "force_pressure", r->force_pressure);
-        bad |= pd_set_real(o, "pressure_difference", r->pressure_difference);
-        bad |= pd_set_bool(o, "ruptured", r->ruptured);
-        bad |= pd_set_str(o, "status", r->ruptured ? "ruptured" : "ok");
-        bad |= pd_set_real(o, "rupture_distance", r->rupture_distance);
-        bad |= pd_set_str(o, "rupture_criterion", r->rupture_criterion);
-        bad |= pd_set_real(o, "filling_angle_a", r->filling_angle_a);
-        bad |= pd_set_real(o, "filling_angle_b", r->filling_angle_b);
-        bad |= pd_set_real(o, "neck_radius", r->neck_radius);
-        bad |= pd_set_real(o, "meridian_radius", r->meridian_radius);
-        bad |= pd_set_real(o, "centre_x", r->centre_x);
-        bad |= pd_set_real(o, "centre_y", r->centre_y);
-        bad |= pd_set_str(o, "model", r->model);
-        bad |= pd_set_real(n, "radius_ratio", nc->radius_ratio);
-        bad |= pd_set_real(n, "separation", nc->separation);
-        bad |= pd_set_real(n, "volume", nc->volume);
-        bad |= pd_set_real(n, "contact_angle_a", nc->contact_angle_a);
-        bad |= pd_set_real(n, "contact_angle_b", nc->contact_angle_b);
-        bad |= pd_set_bool(n, "swapped", swapped);
-        bad |= pd_set_int(s, "iterations", r->iterations);
-        bad |= pd_set_real(s, "residual", r->residual);
-        bad |= pd_set_bool(o, "cached", cached);
-    }
-    if (!bad) {
-        bad |= json_object_set(o, "normalised", n);
-        bad |= json_object_set(o, "solver", s);
-    }
-    json_decref(n);
-    json_decref(s);
-    if (bad) {
-        json_decref(o);
+    const double nums[] = {r->force, r->force_normalised, r->force_tension, r->force_pressure,
+                           r->pressure_difference, r->rupture_distance, r->filling_angle_a,
+                           r->filling_angle_b, r->neck_radius, r->meridian_radius,
+                           r->centre_x, r->centre_y, nc->radius_ratio, nc->separation,
+                           nc->volume, nc->contact_angle_a, nc->contact_angle_b, r->residual};
+    for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
+        if (!isfinite(nums[i])) return NULL;
+    /* Model and criterion names are the library's static identifiers. */
+    const char *model = r->model ? r->model : "", *crit = r->rupture_criterion
+                                                            ? r->rupture_criterion
+                                                            : "";
+    for (const char *p = model; *p; p++)
+        if (*p == '"' || *p == '\\' || (unsigned char)*p < 0x20) return NULL;
+    for (const char *p = crit; *p; p++)
+        if (*p == '"' || *p == '\\' || (unsigned char)*p < 0x20) return NULL;
+    size_t cap = 1200 + strlen(model) + strlen(crit);
+    char *buf = malloc(cap);
+    if (!buf) return NULL;
+    int n = snprintf(
+        buf, cap,
+        "{\"force\":%.17g,\"force_normalised\":%.17g,\"force_tension\":%.17g,"
+        "\"force_pressure\":%.17g,\"pressure_difference\":%.17g,\"ruptured\":%s,"
+        "\"status\":\"%s\",\"rupture_distance\":%.17g,\"rupture_criterion\":\"%s\","
+        "\"filling_angle_a\":%.17g,\"filling_angle_b\":%.17g,\"neck_radius\":%.17g,"
+        "\"meridian_radius\":%.17g,\"centre_x\":%.17g,\"centre_y\":%.17g,\"model\":\"%s\","
+        "\"normalised\":{\"radius_ratio\":%.17g,\"separation\":%.17g,\"volume\":%.17g,"
+        "\"contact_angle_a\":%.17g,\"contact_angle_b\":%.17g,\"swapped\":%s},"
+        "\"solver\":{\"iterations\":%d,\"residual\":%.17g},\"cached\":%s}",
+        r->force, r->force_normalised, r->force_tension, r->force_pressure,
+        r->pressure_difference, r->ruptured ? "true" : "false", r->ruptured ? "ruptured" : "ok",
+        r->rupture_distance, crit, r->filling_angle_a, r->filling_angle_b, r->neck_radius,
+        r->meridian_radius, r->centre_x, r->centre_y, model, nc->radius_ratio, nc->separation,
+        nc->volume, nc->contact_angle_a, nc->contact_angle_b, swapped ? "true" : "false",
+        r->iterations, r->residual, cached ? "true" : "false");
+    if (n < 0 || (size_t)n >= cap) {
+        free(buf);
         return NULL;
     }
-    return o;
+    *len = (size_t)n;
+    return buf;
 }
 
 /* pd_handle_force: POST /force (see the top of this file). */
@@ -115,7 +120,16 @@ void pd_handle_force(const pd_context *ctx, const pd_request *req, pd_reply *out
         solve_cached(ctx, &nc, &in.o, &nr, &cached, out))
         goto done;
     pendular_rescale(&in.c, &nc, &nr, &in.o, &res);
-    pd_reply_json(out, 200, build_reply(&res, &nc, swapped, cached));
+    size_t len = 0;
+    char *body = build_reply(&res, &nc, swapped, cached, &len);
+    if (!body) {
+        pd_reply_error(out, 500, PD_E_INTERNAL, NULL, "could not write the reply");
+        goto done;
+    }
+    out->status = 200;
+    out->content_type = "application/json";
+    out->body = body;
+    out->body_len = len;
     if (ctx->cache) out->cache = cached;
 done:
     pd_input_free(&in);
