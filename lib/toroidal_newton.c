@@ -29,12 +29,13 @@
  * for the convergence test only; the Newton step is unaffected by row scaling.
  *
  * Representation: X is stored relative to the poles of the spheres,
- * Z = (h_A, h_B, e) = (1 - x_A, x_B - (L - r), xi - 1) with eta, rho as they
- * are.  This is an affine change of variables, under which Newton's iterates
- * are the same in exact arithmetic; in floating point it keeps the digits of
- * small bridges (x_A = 1 - 1e-7 would hold only 9 digits of the cap height),
- * and every x - xi becomes a short sum of small terms.  The Jacobian is
- * returned with respect to Z (columns 1: -d/dx_A; 2-5: as in X).
+ * Z = (h_A, h_B, e, n, rho) = (1 - x_A, x_B - (L - r), xi - 1, eta - rho, rho).
+ * This is an affine change of variables, under which Newton's iterates are
+ * the same in exact arithmetic; in floating point it keeps the digits of
+ * small bridges (x_A = 1 - 1e-7 would hold only 9 digits of the cap height)
+ * and of the neck near the pinch (eta - rho would cancel), and every x - xi
+ * becomes a short sum of small terms.  The Jacobian is returned with respect
+ * to Z (column 1: -d/dx_A; 2, 3: as in X; 4: d/deta; 5: d/drho + d/deta).
  */
 #include <math.h>
 #include <string.h>
@@ -48,7 +49,7 @@
 int torus_newton_system(const torus_setup *s, double V, const double Z[5], double f[5],
                         double J[5][5])
 {
-    double hA = Z[0], hB = Z[1], e = Z[2], eta = Z[3], rho = Z[4];
+    double hA = Z[0], hB = Z[1], e = Z[2], n = Z[3], rho = Z[4], eta = n + rho;
     double r = s->r;
     if (!(hA > 0.0 && hA < 2.0 && hB > 0.0 && hB < 2.0 * r && rho > 0.0)) return -1;
     double xA = 1.0 - hA, xi = 1.0 + e;
@@ -67,7 +68,7 @@ int torus_newton_system(const torus_setup *s, double V, const double Z[5], doubl
     f[2] = s->sa * (e - hA - hA * e + yA * eta) - s->ca * (xA * eta - yA * xi);
     f[3] = s->sb * (-p * uB + yB * (eta - yB)) + s->cb * (p * (eta - yB) + yB * uB);
     /* f5 as eq. 14-15, evaluated in the regrouped, cancellation-free form */
-    f[4] = M_PI * torus_y2_integral(eta - rho, rho, uA, wA, uB, wB) - capA - capB - V;
+    f[4] = M_PI * torus_y2_integral(n, rho, uA, wA, uB, wB) - capA - capB - V;
     if (J == NULL) return 0;
 
     /* derivatives in the paper's X, then d/dh_A = -d/dx_A (x_A = 1 - h_A) */
@@ -95,6 +96,8 @@ int torus_newton_system(const torus_setup *s, double V, const double Z[5], doubl
     J[4][3] = M_PI * ((2.0 * eta * uB - uB * wB - rho * rho * asB) -
                       (2.0 * eta * uA - uA * wA - rho * rho * asA));
     J[4][4] = M_PI * ((2.0 * rho * uB - 2.0 * eta * rho * asB) - (2.0 * rho * uA - 2.0 * eta * rho * asA));
+    /* unknown 4 is n = eta - rho: d/dn = d/deta, d/drho|n = d/drho|eta + d/deta */
+    for (int a = 0; a < 5; a++) J[a][4] += J[a][3];
     return 0;
 }
 
@@ -181,7 +184,7 @@ static void geom_from_x(const torus_setup *s, const double Z[5], torus_geom *g)
 {
     double hA = Z[0], hB = Z[1], r = s->r;
     g->xi = 1.0 + Z[2];
-    g->eta = Z[3];
+    g->eta = Z[3] + Z[4];
     g->rho = Z[4];
     g->xA = 1.0 - hA;
     g->xB = s->L - r + hB;
@@ -195,7 +198,7 @@ static void geom_from_x(const torus_setup *s, const double Z[5], torus_geom *g)
     g->uB = s->d + hB - Z[2];
     g->wA = g->eta - g->yA;
     g->wB = g->eta - g->yB;
-    g->neck = g->eta - g->rho;
+    g->neck = Z[3];
     torus_volume_from(s, g);
 }
 
@@ -212,12 +215,14 @@ static int on_branch(const torus_setup *s, const double X[5])
            nmB > 0.0;
 }
 
-/* setup_at: the torus_setup of nc with the angles scaled by frac in [0, 1]. */
-static void setup_at(const pendular_ncase *nc, double frac, torus_setup *s)
+/* setup_at: the torus_setup of nc with the angles scaled by frac in [0, 1]
+ * and the gap moved from d0 (at frac 0) to nc's gap (at frac 1). */
+static void setup_at(const pendular_ncase *nc, double frac, double d0, torus_setup *s)
 {
     pendular_ncase c = *nc;
     c.contact_angle_a *= frac;
     c.contact_angle_b *= frac;
+    c.separation = frac == 1.0 ? nc->separation : d0 + frac * (nc->separation - d0);
     torus_setup_init(s, &c);
 }
 
@@ -234,7 +239,7 @@ static pendular_status newton_solve(const pendular_ncase *nc, const pendular_opt
     double X[5], res = 0.0;
     torus_setup s;
     torus_geom g;
-    setup_at(nc, 1.0, &s);
+    setup_at(nc, 1.0, nc->separation, &s);
 
     int done = 0;
     if (warm && warm->state[4] > 0.0) {
@@ -244,14 +249,27 @@ static pendular_status newton_solve(const pendular_ncase *nc, const pendular_opt
     if (!done) {
         torus_setup s0;
         int it0 = 0;
-        setup_at(nc, 0.0, &s0);
+        double d0 = nc->separation;
+        setup_at(nc, 0.0, d0, &s0);
         pendular_status st = torus_solve_volume(&s0, nc->volume, tol * 1e-2, maxit, 0.0, &g, &it0, err);
         iters += it0;
+        if (st == PENDULAR_ENOBRIDGE && (nc->contact_angle_a > 0.0 || nc->contact_angle_b > 0.0)) {
+            /* beyond the perfectly wettable bridge's existence limit (which is
+               shorter than that of wetting angles > 0): start at 0.9 of that
+               limit and continue in the gap along with the angles */
+            pendular_ncase c0 = *nc;
+            c0.contact_angle_a = c0.contact_angle_b = 0.0;
+            if (pendular_model_toroidal.limit(&c0, o, tol, &d0, err) != PENDULAR_OK) return st;
+            d0 = fmin(nc->separation, 0.9 * d0);
+            setup_at(nc, 0.0, d0, &s0);
+            st = torus_solve_volume(&s0, nc->volume, tol * 1e-2, maxit, 0.0, &g, &it0, err);
+            iters += it0;
+        }
         if (st != PENDULAR_OK) return st;
         X[0] = g.hA;
         X[1] = g.hB;
         X[2] = g.xi - 1.0;
-        X[3] = g.eta;
+        X[3] = g.neck;
         X[4] = g.rho;
         int only0 = nc->contact_angle_a == 0.0 && nc->contact_angle_b == 0.0;
         /* N equal steps in theta; a step that fails (no convergence, or a
@@ -263,7 +281,7 @@ static pendular_status newton_solve(const pendular_ncase *nc, const pendular_opt
             double next = only0 ? 1.0 : fmin(1.0, frac + h);
             if (1.0 - next < 1e-12) next = 1.0;
             torus_setup sk;
-            setup_at(nc, next, &sk);
+            setup_at(nc, next, d0, &sk);
             memcpy(Xs, X, sizeof X);
             double tk = next == 1.0 ? tol : fmax(tol, 1e-8); /* intermediate steps: loose */
             int ok = newton(&sk, nc->volume, X, tk, maxit, &iters, &res) == 0;

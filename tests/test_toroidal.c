@@ -146,7 +146,7 @@ static void test_printed_f4_is_wrong(void **state)
     for (int i = 0; i < 4; i++) assert_true(fabs(f[i]) < 1e-14);
     assert_true(fabs(f[4]) < 1e-14 * nc.volume * 10);
     double xB = s.L - s.r + nr.state[1], yB = sqrt(nr.state[1] * (2 * s.r - nr.state[1]));
-    double xi = 1 + nr.state[2], eta = nr.state[3], c = s.ca, sn = s.sa, L = s.L;
+    double xi = 1 + nr.state[2], eta = nr.state[3] + nr.state[4], c = s.ca, sn = s.sa, L = s.L;
     double f4_printed = (sn * L + sn * xi + c * eta) * xB + (c * L - c * xi + sn * eta) * yB -
                         L * (sn * xi + c * eta) - sn;
     assert_true(fabs(fabs(f4_printed) - 2.2e-2) < 0.2e-2);
