@@ -104,8 +104,6 @@ double torus_volume_from(const torus_setup *s, torus_geom *g)
 {
     g->hA = cap_height(g->cpsi, g->spsi);
     g->hB = s->r * cap_height(g->cchi, g->schi);
-    /* centre directions m = (-u, w)/rho at A and B; arc = angle from A's to B's */
-    g->arc = atan2(-g->uA * g->wB + g->wA * g->uB, g->uA * g->uB + g->wA * g->wB);
     double integral = torus_y2_integral(g->neck, g->rho, g->uA, g->wA, g->uB, g->wB);
     double caps = g->hA * g->hA * (3.0 - g->hA) / 3.0 + g->hB * g->hB * (3.0 * s->r - g->hB) / 3.0;
     g->volume = M_PI * (integral - caps);
@@ -203,37 +201,58 @@ pendular_status torus_solve_volume(const torus_setup *s, double V, double tol, i
     if (s->rho1 < 0.0)
         return pendular_fail(err, PENDULAR_ENOBRIDGE, "separation",
                              "no toroidal bridge exists at this separation for these contact angles");
-    if (s->rho1 > 0.0) { /* a gap: the pinched bridge has the smallest volume */
-        if (torus_geometry(s, 0.0, g) != 0 || !(g->volume < V))
-            return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
-                                 "the volume is below the smallest toroidal bridge at this separation "
-                                 "(beyond the model's existence limit)");
-        n++;
-    }
     double delta0 = rho_guess - s->rho1;
-    if (!(delta0 > 0.0)) delta0 = sqrt(V / (2.0 * M_PI)) + 0.25 * s->rho1;
+    if (!(delta0 > 0.0)) {
+        /* thin-gap estimate: gap h(y) = d + k y^2 with k = (1 + 1/r)/2, volume
+           V = pi (d Y + k Y^2 / 2) for Y = y_c^2, meniscus rho = h(y_c) / (cos
+           theta_a + cos theta_b) */
+        double k = 0.5 * (1.0 + 1.0 / s->r), Vp = V / M_PI;
+        double Y = 2.0 * Vp / (s->d + sqrt(s->d * s->d + 2.0 * k * Vp));
+        delta0 = (s->d + k * Y) / (s->ca + s->cb) - s->rho1;
+        if (!(delta0 > 0.0)) delta0 = sqrt(V / (2.0 * M_PI)) + 0.25 * s->rho1;
+    }
     double a = log(delta0), fa = volume_gap(s, a, lnV, g);
     n++;
-    /* find b with fb of the other sign */
-    double b = a, fb = fa;
+    /* find b with fb of the other sign: secant extrapolation from the last
+       two points (a slope of 2 at first: V ~ rho^2 for small touching
+       bridges), overshooting by 10 % so that the root is crossed, with
+       steps bounded to [-20, +3] in t and at least `margin` */
+    double b = a, fb = fa, slope = 2.0;
+    int pinch_checked = 0;
+    double margin = 1e-3; /* the smallest step, growing 4x per step: near the
+                             pinch ln V flattens and the secant crawls */
     while (fa * fb > 0.0 || fb == fa) {
         if (n >= maxit)
             return pendular_fail(err, PENDULAR_EMAXITER, NULL,
                                  "toroidal: no bracket for the volume within %d evaluations", maxit);
+        if (b != a && isfinite(fa) && isfinite(fb)) {
+            double sl = (fb - fa) / (b - a);
+            slope = (isfinite(sl) && sl > 0.05) ? sl : 0.05;
+        }
         a = b;
         fa = fb;
         if (fa < 0.0) {
             if (a >= t_max)
                 return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
                                      "the volume is too large for a toroidal bridge at this separation");
-            b = fmin(t_max, a + fmin(3.0, fmax(0.5, 0.6 - fa / 2.0)));
+            b = fmin(t_max, a + fmin(3.0, fmax(margin, -1.1 * fa / slope)));
         } else {
+            /* stepping down: first make sure the pinched bridge (the smallest
+               of the family, at a gap) holds less than V (once) */
+            if (s->rho1 > 0.0 && !pinch_checked) {
+                pinch_checked = 1;
+                n++;
+                if (torus_geometry(s, 0.0, g) != 0 || !(g->volume < V))
+                    return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
+                                         "the volume is below the smallest toroidal bridge at this "
+                                         "separation (beyond the model's existence limit)");
+            }
             if (a < -700.0)
                 return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
                                      "the volume is below the smallest toroidal bridge at this separation");
-            double step = isfinite(fa) ? fmin(20.0, fmax(0.5, 0.6 + fa / 2.0)) : 2.0;
-            b = a - step;
+            b = a - (isfinite(fa) ? fmin(20.0, fmax(margin, 1.1 * fa / slope)) : 2.0);
         }
+        margin *= 4.0;
         fb = volume_gap(s, b, lnV, g);
         n++;
         if (fb == 0.0) break;
@@ -283,6 +302,10 @@ pendular_status torus_solve_volume(const torus_setup *s, double V, double tol, i
         b += fabs(dstep) > tol1 ? dstep : copysign(tol1, xm);
         fb = volume_gap(s, b, lnV, g);
         n++;
+        /* the Newton estimate of the remaining error, |fb| / slope, already
+           below the tolerance: done without shrinking the bracket further */
+        double sl = (fb - fa) / (b - a);
+        if (isfinite(sl) && sl > 0.0 && fabs(fb) < 0.1 * tol * sl) break;
     }
     *iters = n;
     /* a "root" at the edge of the valid region, where ln V jumps from below

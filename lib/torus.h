@@ -38,7 +38,6 @@ typedef struct {
     double cchi, schi;     /* cos/sin of chi on B */
     double hA, hB;         /* cap heights */
     double neck;           /* eta - rho, computed without cancellation */
-    double arc;            /* angle of the arc between the contact points */
     double volume;         /* V* of the bridge */
 } torus_geom;
 
@@ -77,9 +76,9 @@ pendular_status torus_solve_volume(const torus_setup *s, double V, double tol, i
 int torus_newton_system(const torus_setup *s, double V, const double X[5], double f[5],
                         double J[5][5]);
 
-/* torus_volume_from: V* of the bridge of *g whose xi, eta, rho and contact
- * points (x, y, u, w, cos/sin of the filling angles) are already set; sets
- * g->hA, g->hB, g->arc and g->volume.  Used by torus_geometry and by the
+/* torus_volume_from: V* of the bridge of *g whose xi, eta, rho, neck and
+ * contact points (x, y, u, w, cos/sin of the filling angles) are already set;
+ * sets g->hA, g->hB and g->volume.  Used by torus_geometry and by the
  * Newton method, whose unknowns give the points directly. */
 double torus_volume_from(const torus_setup *s, torus_geom *g);
 
