@@ -66,7 +66,7 @@ $(B)/tests/%: tests/%.c $(wildcard tests/*.h) $(SRV_LIB) $(B)/libpendular.a
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $< $(SRV_LIB) $(B)/libpendular.a -o $@ $(LDFLAGS) $(TEST_LIBS) -lm
 
-$(B)/bench/%: tests/bench/%.c $(B)/libpendular.a
+$(B)/bench/%: tests/bench/%.c tests/datafile.h $(B)/libpendular.a
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $< $(B)/libpendular.a -o $@ $(LDFLAGS) -lm
 

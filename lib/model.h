@@ -23,7 +23,8 @@ typedef struct pendular_model_type {
 
     /* solve: fill out->force, force_tension, force_pressure, pressure,
      * filling angles, neck/meridian radius, centre, iterations, residual and
-     * (optionally) state[] for warm starts.  warm may be NULL or a previous
+     * (optionally) state[] for warm starts.  *out arrives zeroed by the
+     * driver, so a model leaves what has no meaning for it untouched.  warm may be NULL or a previous
      * result of this model.  tol is the effective tolerance (> 0).  On
      * failure fill err (via pendular_fail) and return its status; the driver
      * zeroes *out.  Must not touch out->rupture_distance / ruptured. */

@@ -55,16 +55,8 @@ static pendular_status rabinovich_solve(const pendular_ncase *nc, const pendular
     out->force = fp + ft;
     out->force_tension = ft;
     out->force_pressure = fp;
-    out->pressure = 0;
     out->filling_angle_a = alpha / PENDULAR_DEG;
     out->filling_angle_b = alpha / PENDULAR_DEG;
-    out->neck_radius = 0;
-    out->meridian_radius = 0;
-    out->centre_x = 0;
-    out->centre_y = 0;
-    out->iterations = 0;
-    out->residual = 0;
-    for (int i = 0; i < 6; i++) out->state[i] = 0;
     return PENDULAR_OK;
 }
 

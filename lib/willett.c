@@ -14,7 +14,8 @@
  * not a product of cosines).
  *
  * Only the force has a meaning here: pressure, filling angles, neck, meridian
- * and centre, and the tension/pressure split are set to 0.  The model has no
+ * and centre, and the tension/pressure split are left 0 (the driver zeroes
+ * the result).  The model has no
  * rupture law of its own in this library (limit = NULL, so rupture "model"
  * gives PENDULAR_ENOTSUP); use "lian".
  */
@@ -40,18 +41,6 @@ static pendular_status willett_solve(const pendular_ncase *nc, const pendular_op
         return pendular_fail(err, PENDULAR_EBADFUNC, NULL,
                              "The Willett closed form gave a non-finite force.");
     out->force = F;
-    out->force_tension = 0;
-    out->force_pressure = 0;
-    out->pressure = 0;
-    out->filling_angle_a = 0;
-    out->filling_angle_b = 0;
-    out->neck_radius = 0;
-    out->meridian_radius = 0;
-    out->centre_x = 0;
-    out->centre_y = 0;
-    out->iterations = 0;
-    out->residual = 0;
-    for (int i = 0; i < 6; i++) out->state[i] = 0;
     return PENDULAR_OK;
 }
 

@@ -1,7 +1,7 @@
 /*
  * testutil.h — what every pendular test shares: cmocka's headers in the order
- * it needs, a relative-difference assertion that prints both numbers, and a
- * reader for the two-column CSV files of ../shared/data.
+ * it needs, a relative-difference assertion that prints both numbers, and
+ * (datafile.h) the reader of the two-column CSV files of ../shared/data.
  */
 #ifndef PENDULAR_TESTUTIL_H
 #define PENDULAR_TESTUTIL_H
@@ -15,6 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <cmocka.h>
+
+#include "datafile.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -42,29 +44,5 @@ static inline double rel_diff(double a, double b)
         double x_ = (x);                                                    \
         if (!isfinite(x_)) fail_msg("%s = %g is not finite", #x, x_);       \
     } while (0)
-
-/* data_path: the path of a file of ../shared/data (relative to the repo
- * root, where the tests run); PENDULAR_DATA overrides the folder. */
-static inline const char *data_path(const char *name, char *buf, size_t n)
-{
-    const char *dir = getenv("PENDULAR_DATA");
-    snprintf(buf, n, "%s/%s", dir ? dir : "../shared/data", name);
-    return buf;
-}
-
-/* read_xy: read a two-column CSV with one header row into x[], y[] (at most
- * cap rows).  Returns the number of rows, or -1 if the file cannot be read. */
-static inline int read_xy(const char *path, double *x, double *y, int cap)
-{
-    FILE *f = fopen(path, "r");
-    char line[256];
-    int n = 0;
-    if (!f) return -1;
-    if (!fgets(line, sizeof line, f)) { fclose(f); return -1; }
-    while (n < cap && fgets(line, sizeof line, f))
-        if (sscanf(line, "%lf,%lf", &x[n], &y[n]) == 2) n++;
-    fclose(f);
-    return n;
-}
 
 #endif

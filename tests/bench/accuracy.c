@@ -33,6 +33,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "datafile.h"
 #include "pendular.h"
 
 #define MAXC 512
@@ -166,21 +167,6 @@ static pendular_status time_case(const bench_case *c, const pendular_options *o,
     return st;
 }
 
-/* read_curve: a two-column CSV with one header line into x, y (at most
- * cap); returns the count or -1. */
-static int read_curve(const char *path, double *x, double *y, int cap)
-{
-    FILE *f = fopen(path, "r");
-    char line[256];
-    int n = 0;
-    if (!f) return -1;
-    if (!fgets(line, sizeof line, f)) { fclose(f); return -1; }
-    while (n < cap && fgets(line, sizeof line, f))
-        if (sscanf(line, "%lf,%lf", &x[n], &y[n]) == 2) n++;
-    fclose(f);
-    return n;
-}
-
 /* One experimental curve: file, radii (m), volume (m^3), angle, sigma, and
  * the units of its columns. */
 typedef struct {
@@ -226,7 +212,7 @@ static void experiments(void)
         char path[512];
         double x[128], y[128];
         snprintf(path, sizeof path, "%s/%s", dir, cv->file);
-        int n = read_curve(path, x, y, 128);
+        int n = read_xy(path, x, y, 128);
         if (n <= 0) {
             printf("%-30s missing\n", cv->file);
             continue;
