@@ -26,8 +26,18 @@
  * the three is the result's `residual`.  Only the stable (physical) branch is
  * returned: along a family of fixed volume, d(psi) rises to a maximum — the
  * stability limit, which is this model's rupture distance (`limit`) — and the
- * stable bridges are those with dd/dpsi < 0.  When plain Newton misses that
- * branch, a bracketed search on psi (with P fixed by the volume) takes over.
+ * stable bridges are those with dd/dpsi < 0.
+ *
+ * The robust path.  Where the event shot cannot be used (the crossing of g
+ * turns tangential at large contact angles with P > 0, or the cold guess
+ * lies where g starts positive), the shot is run to a given arclength s
+ * instead, and (psi, P, s) are solved for (d, V, g = 0) — no event to pick.
+ * Its 3x3 Jacobian is exact (variational equations, and f at the end for
+ * s); det3 < 0 marks the stable branch (for an event shot det3 = g_s det2,
+ * the same sign), and stays finite where g_s = 0.  When Newton from the cold
+ * guess misses, the bridge at contact is found by continuation in volume
+ * from a small one (yl_grow), then continued in d along the curve of fixed
+ * volume in (psi, P, s) (yl_walk) to the target or to the stability limit.
  *
  * Everything lives on the stack; a solve does no heap allocation and has no
  * global mutable state.
@@ -53,11 +63,14 @@ typedef struct {
     int shots;         /* shots fired so far (reported as iterations) */
 } yl_ctx;
 
-/* The outcome of one shot from (psi, P). */
+/* The outcome of one shot from (psi, P), ended at arclength s. */
 typedef struct {
-    double psi, P;
-    double d, V;                 /* separation and bridge volume reached */
-    double d_psi, d_P, V_psi, V_P; /* their derivatives */
+    double psi, P, s;            /* the shot's parameters */
+    double d, V, g;              /* separation and bridge volume reached, and the
+                                    placement residual g of sphere b at s */
+    double J[3][3];              /* raw Jacobian of (d, V, g) by (psi, P, s) */
+    double d_psi, d_P, V_psi, V_P; /* derivatives of (d, V) along g = 0 (s
+                                    eliminated; 0 where g is stationary in s) */
     double chi;                  /* filling angle on b, radians */
     double yb, phib;             /* contact point on b: height and slope */
     int has_neck;                /* 1 if phi crossed 0 (a neck exists) */
@@ -161,17 +174,19 @@ static double yl_event_rate(const yl_ctx *c, int ev, const double *u, const doub
  * (u, k1) -> length h, with yl_event(u) < 0 <= yl_event(end).  Each trial is
  * a full Dormand–Prince step from u (not an interpolant), so the located
  * state is as accurate as the steps; Newton on the trial length, safeguarded
- * by bisection of the bracket [0, h].  Writes the state into ue and f(ue)
- * into fe.  Returns 0, or -1 if a trial step failed. */
+ * by bisection of the bracket [0, h].  Writes the state into ue, f(ue)
+ * into fe and the located length into *te.  Returns 0, or -1 if a trial
+ * step failed. */
 static int yl_locate(const yl_ctx *c, int ev, const double *u, const double *k1,
                      double P, double h, const double *sc, double e0, double e1,
-                     double *ue, double *fe)
+                     double *ue, double *fe, double *te)
 {
     double lo = 0, hi = h, glo = e0, ghi = e1;
     double t = h * e0 / (e0 - e1); /* secant start */
     for (int it = 0; it < 40; it++) {
         if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
         if (yl_step(u, k1, P, t, sc, ue, fe) < 0) return -1;
+        *te = t;
         double g = yl_event(c, ev, ue);
         if (g < 0) { lo = t; glo = g; } else { hi = t; ghi = g; }
         double rate = yl_event_rate(c, ev, ue, fe);
@@ -192,19 +207,72 @@ static double yl_cap(double R, double a)
     return YL_PI * h * h * (3.0 * R - h) / 3.0;
 }
 
-/* yl_shoot: integrate the meridian from the contact line on a at filling
- * angle psi with pressure P, place sphere b where the profile first meets it
- * at theta_b, and fill *out (separation, volume, Jacobian, neck, end point).
- * Returns 0 on success, -1 if the profile never meets b (pinches, curls, or
- * runs past YL_S_MAX) or a non-finite value arose. */
-static int yl_shoot(yl_ctx *c, double psi, double P, yl_shot *out)
+/* yl_end: fill *out from the end state ue (with derivative fe = f(ue)) of a
+ * shot from (psi, P) ended at arclength s: sphere b placed there, the
+ * separation, the volume, the placement residual g, their raw Jacobian by
+ * (psi, P, s), and the derivatives along g = 0.  Returns 0, or -1 if the
+ * filling angle on b leaves (0, pi) or a value is not finite. */
+static int yl_end(const yl_ctx *c, double psi, double P, double s, const double *ue,
+                  const double *fe, yl_shot *out)
+{
+    double r = c->r, tb = c->tb, phi = ue[2];
+    double sb = sin(tb + phi), cb = cos(tb + phi);
+    double chi = 0.5 * YL_PI - tb - phi;
+    if (!(chi > 0 && chi < YL_PI)) return -1;
+    double sp = sin(psi), spsi3 = sp * sp * sp, schi = sin(chi);
+    double dcapb = YL_PI * r * r * r * schi * schi * schi; /* d capB / d chi */
+    out->psi = psi;
+    out->P = P;
+    out->s = s;
+    out->chi = chi;
+    out->yb = ue[1];
+    out->phib = phi;
+    out->d = ue[0] + r * sb - 1.0 - r;
+    out->V = ue[3] - yl_cap(1.0, psi) - yl_cap(r, chi);
+    out->g = ue[1] - r * cb;
+    /* columns: psi (variations at 4..7), P (8..11), s (the rates fe) */
+    for (int k = 0; k < 3; k++) {
+        const double *w = k == 0 ? ue + 4 : k == 1 ? ue + 8 : fe;
+        out->J[0][k] = w[0] + r * cb * w[2];
+        out->J[1][k] = w[3] + dcapb * w[2] - (k == 0 ? YL_PI * spsi3 : 0.0);
+        out->J[2][k] = w[1] + r * sb * w[2];
+    }
+    double gs = out->J[2][2];
+    for (int k = 0; k < 2; k++) {
+        double q = gs != 0 ? out->J[2][k] / gs : 0.0;
+        double Dd = out->J[0][k] - out->J[0][2] * q;
+        double DV = out->J[1][k] - out->J[1][2] * q;
+        if (k == 0) { out->d_psi = Dd; out->V_psi = DV; }
+        else { out->d_P = Dd; out->V_P = DV; }
+    }
+    if (!out->has_neck) { /* the thinnest section is an end point */
+        if (sp <= ue[1]) { out->xn = cos(psi); out->yn = sp; out->phin = psi + c->ta - 0.5 * YL_PI; }
+        else { out->xn = ue[0]; out->yn = ue[1]; out->phin = phi; }
+    }
+    if (!(isfinite(out->d) && isfinite(out->V) && isfinite(out->g))) return -1;
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+            if (!isfinite(out->J[i][k])) return -1;
+    return 0;
+}
+
+/* yl_integrate: integrate the meridian from the contact line on a at filling
+ * angle psi with pressure P.  With s_end > 0 the shot ends at exactly that
+ * arclength (the 3-unknown shot: no event to pick); with s_end <= 0 it ends
+ * where sphere b is first placed (g crosses zero rising), and that crossing
+ * must be transversal.  Fills *out (yl_end).  Returns 0, or -1 if the
+ * profile pinches, curls, runs past YL_S_MAX, never meets b, or a
+ * non-finite value arose. */
+static int yl_integrate(yl_ctx *c, double psi, double P, double s_end, yl_shot *out)
 {
     double u[NS] = {0}, k[NS], un[NS], kn[NS], ue[NS], fe[NS];
     double sp = sin(psi), cp = cos(psi);
     double ell = sp; /* length scale of the bridge */
-    double sc[4];
+    double sc[4], tl = 0;
+    int fixed = s_end > 0;
     c->shots++;
-    if (!(psi > 0 && psi < YL_PI && isfinite(P))) return -1;
+    if (!(psi > 0 && psi < YL_PI && isfinite(P) && isfinite(s_end))) return -1;
+    if (fixed && s_end > YL_S_MAX) return -1;
     u[0] = cp;
     u[1] = sp;
     u[2] = psi + c->ta - 0.5 * YL_PI;
@@ -216,88 +284,110 @@ static int yl_shoot(yl_ctx *c, double psi, double P, yl_shot *out)
     sc[2] = c->rk;
     sc[3] = c->rk * fmax(c->vt, ell * ell * ell);
     yl_rhs(u, P, k);
-    out->psi = psi;
-    out->P = P;
     out->has_neck = 0;
     double h = 0.02 * ell, s = 0;
-    int armed = yl_event(c, 1, u) < 0;
+    if (fixed && h > 0.25 * s_end) h = 0.25 * s_end;
+    int armed = yl_event(c, 1, u) < 0, last = 0;
     for (int n = 0; n < YL_MAX_STEPS; n++) {
+        if (fixed && s + h >= s_end) { h = s_end - s; last = 1; }
         double err = yl_step(u, k, P, h, sc, un, kn);
         if (err < 0 || err > 1) { /* reject: shrink and retry */
             double f = err < 0 ? 0.25 : fmax(0.2, 0.9 * pow(err, -0.2));
             h *= f;
+            last = 0;
             if (h < 1e-14 * ell) return -1;
             continue;
         }
         /* accepted step u -> un */
         if (!out->has_neck && u[2] < 0 && un[2] >= 0) {
-            if (yl_locate(c, 0, u, k, P, h, sc, u[2], un[2], ue, fe) != 0) return -1;
+            if (yl_locate(c, 0, u, k, P, h, sc, u[2], un[2], ue, fe, &tl) != 0) return -1;
             out->has_neck = 1;
             out->xn = ue[0];
             out->yn = ue[1];
             out->phin = ue[2];
         }
-        double gn = yl_event(c, 1, un);
-        if (armed && gn >= 0) {
-            double g0 = yl_event(c, 1, u);
-            if (yl_locate(c, 1, u, k, P, h, sc, g0, gn, ue, fe) != 0) return -1;
-            break;
+        if (fixed && last) {
+            if (yl_end(c, psi, P, s_end, un, kn, out) != 0) return -1;
+            return 0;
         }
-        if (gn < 0) armed = 1;
+        if (!fixed) {
+            double gn = yl_event(c, 1, un);
+            if (armed && gn >= 0) {
+                double g0 = yl_event(c, 1, u);
+                if (yl_locate(c, 1, u, k, P, h, sc, g0, gn, ue, fe, &tl) != 0) return -1;
+                double grate = fe[1] + c->r * sin(c->tb + ue[2]) * fe[2];
+                if (!(grate > 0)) return -1;
+                if (yl_end(c, psi, P, s + tl, ue, fe, out) != 0) return -1;
+                return 0;
+            }
+            if (gn < 0) armed = 1;
+        }
         for (int i = 0; i < NS; i++) { u[i] = un[i]; k[i] = kn[i]; }
         s += h;
         if (s > YL_S_MAX || u[2] > YL_PI || u[2] < -YL_PI || u[0] > 4.0 + 2.0 * c->r)
             return -1;
         h *= err > 0 ? fmin(5.0, 0.9 * pow(err, -0.2)) : 5.0;
-        if (n == YL_MAX_STEPS - 1) return -1;
     }
-    /* ue: the state on b; fe: its derivative */
-    double r = c->r, tb = c->tb, phi = ue[2];
-    double sb = sin(tb + phi), cb = cos(tb + phi);
-    double chi = 0.5 * YL_PI - tb - phi;
-    double grate = fe[1] + r * sb * fe[2];
-    if (!(grate > 0) || !(chi > 0)) return -1;
-    out->chi = chi;
-    out->yb = ue[1];
-    out->phib = phi;
-    out->d = ue[0] + r * sb - 1.0 - r;
-    out->V = ue[3] - yl_cap(1.0, psi) - yl_cap(r, chi);
-    /* derivatives: the end point moves with the parameters, ds* = -dg/grate */
-    double spsi3 = sp * sp * sp, schi = sin(chi);
-    double dcapb = YL_PI * r * r * r * schi * schi * schi; /* d capB / d chi */
-    for (int j = 4; j <= 8; j += 4) {
-        double dsd = -(ue[j + 1] + r * sb * ue[j + 2]) / grate;
-        double Dx = ue[j + 0] + fe[0] * dsd;
-        double Dphi = ue[j + 2] + fe[2] * dsd;
-        double Dv = ue[j + 3] + fe[3] * dsd;
-        double Dd = Dx + r * cb * Dphi;
-        double DV = Dv + dcapb * Dphi - (j == 4 ? YL_PI * spsi3 : 0.0);
-        if (j == 4) { out->d_psi = Dd; out->V_psi = DV; }
-        else { out->d_P = Dd; out->V_P = DV; }
-    }
-    if (!out->has_neck) { /* the thinnest section is an end point */
-        if (sp <= ue[1]) { out->xn = cp; out->yn = sp; out->phin = psi + c->ta - 0.5 * YL_PI; }
-        else { out->xn = ue[0]; out->yn = ue[1]; out->phin = phi; }
-    }
-    if (!(isfinite(out->d) && isfinite(out->V) && isfinite(out->d_psi) &&
-          isfinite(out->d_P) && isfinite(out->V_psi) && isfinite(out->V_P)))
-        return -1;
-    return 0;
+    return -1;
 }
 
-/* yl_det: the Jacobian determinant of (psi, P) -> (d, V) at a shot.  The
- * stable branch — the one through the bridge at contact — has det < 0; it
- * vanishes at the stability limit (the fold of the family of fixed volume,
- * where d is largest), and is positive on the unstable branch beyond. */
-static double yl_det(const yl_shot *s)
+/* yl_shoot: the event shot (yl_integrate with sphere b placed at the first
+ * rising crossing of g). */
+static int yl_shoot(yl_ctx *c, double psi, double P, yl_shot *out)
 {
-    return s->d_psi * s->V_P - s->d_P * s->V_psi;
+    return yl_integrate(c, psi, P, 0.0, out);
 }
 
-/* yl_stable: 1 if the shot lies on the stable branch (det < 0). */
+/* yl_det3: the determinant of the raw Jacobian of (d, V, g) by (psi, P, s).
+ * The stable branch — the one through the bridge at contact — has det3 < 0;
+ * it vanishes at the stability limit (the fold of the family of fixed
+ * volume, where d is largest) and is positive on the unstable branch beyond.
+ * For an event shot (g_s > 0) it is g_s times the 2x2 determinant of
+ * (psi, P) -> (d, V), so both agree in sign; unlike that one, det3 stays
+ * finite where the placement of b turns tangential (g_s = 0). */
+static double yl_det3(const yl_shot *s)
+{
+    const double (*J)[3] = s->J;
+    return J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
+           J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+           J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+}
+
+/* yl_stable: 1 if the shot lies on the stable branch (det3 < 0). */
 static int yl_stable(const yl_shot *s)
 {
-    return yl_det(s) < 0;
+    return yl_det3(s) < 0;
+}
+
+/* yl_lin3: solve the 3x3 system A x = b by Gaussian elimination with partial
+ * pivoting (A and b are copied, not changed).  Returns 0, or -1 if A is
+ * singular to working precision or x is not finite. */
+static int yl_lin3(const double A[3][3], const double *b, double *x)
+{
+    double M[3][4];
+    for (int i = 0; i < 3; i++) {
+        for (int k = 0; k < 3; k++) M[i][k] = A[i][k];
+        M[i][3] = b[i];
+    }
+    for (int k = 0; k < 3; k++) {
+        int p = k;
+        for (int i = k + 1; i < 3; i++)
+            if (fabs(M[i][k]) > fabs(M[p][k])) p = i;
+        if (!(M[p][k] != 0)) return -1;
+        if (p != k)
+            for (int j = 0; j < 4; j++) { double t = M[k][j]; M[k][j] = M[p][j]; M[p][j] = t; }
+        for (int i = k + 1; i < 3; i++) {
+            double f = M[i][k] / M[k][k];
+            for (int j = k; j < 4; j++) M[i][j] -= f * M[k][j];
+        }
+    }
+    for (int i = 2; i >= 0; i--) {
+        double t = M[i][3];
+        for (int j = i + 1; j < 3; j++) t -= M[i][j] * x[j];
+        x[i] = t / M[i][i];
+        if (!isfinite(x[i])) return -1;
+    }
+    return 0;
 }
 
 /* yl_force_a: the first integral at the contact line on a — a function of
@@ -308,11 +398,19 @@ static double yl_force_a(const yl_ctx *c, double psi, double P)
     return 2.0 * y * cos(psi + c->ta - 0.5 * YL_PI) - P * y * y;
 }
 
-/* yl_newton: 2-D Newton on (psi, P) for the target (d, V), starting from *z
- * (psi, P).  Damped: a step whose shot fails is halved.  On success (0) *s is
- * the converged shot — the Newton step from it changes F by less than
- * tol/20 — and *z its parameters; -1 if it did not converge within
- * c->maxit iterations. */
+/* yl_fscale: the size against which F's tolerance is relative: |F|, floored
+ * at 1e-3 of the tension scale 2 y (the force passes through zero at large
+ * contact angles). */
+static double yl_fscale(const yl_ctx *c, double psi, double P)
+{
+    return fmax(fabs(yl_force_a(c, psi, P)), 2e-3 * sin(psi));
+}
+
+/* yl_newton: 2-D Newton on (psi, P) for the target (d, V) with the event
+ * shot, starting from *z (psi, P).  Damped: a step whose shot fails is
+ * halved.  On success (0) *s is the converged shot — the Newton step from it
+ * changes F by less than tol/20 — and *z its parameters; -1 if it did not
+ * converge within c->maxit iterations. */
 static int yl_newton(yl_ctx *c, double *z, yl_shot *s)
 {
     double psi = z[0], P = z[1];
@@ -324,10 +422,9 @@ static int yl_newton(yl_ctx *c, double *z, yl_shot *s)
         double dpsi = -(s->V_P * rd - s->d_P * rv) / det;
         double dP = -(-s->V_psi * rd + s->d_psi * rv) / det;
         double y = sin(psi);
-        double F = yl_force_a(c, psi, P);
         /* |dF| from the step, with dF/dpsi bounded by 2 + 2|P| y */
         double dF = fabs(dpsi) * (2.0 + 2.0 * fabs(P) * y) + fabs(dP) * y * y;
-        if (dF <= 0.05 * c->tol * fabs(F)) {
+        if (dF <= 0.05 * c->tol * yl_fscale(c, psi, P)) {
             z[0] = psi;
             z[1] = P;
             return 0;
@@ -349,86 +446,170 @@ static int yl_newton(yl_ctx *c, double *z, yl_shot *s)
     return -1;
 }
 
-/* The curve of fixed volume V(psi, P) = V_t, walked in the scaled
- * coordinates (psi/ps, P/pp). */
-typedef struct {
-    double ps, pp;   /* scales of psi and P */
-    double zb[2];    /* base point (unscaled) */
-    double t[2], n[2]; /* unit tangent and normal there (scaled) */
-} yl_chart;
-
-/* yl_chart_at: set chart ch at the shot s: tangent (-V_P pp, V_psi ps)/norm,
- * oriented so that d rises along it on the stable branch (dd/dtau = -det
- * ps pp / norm), normal along grad V. */
-static void yl_chart_at(yl_chart *ch, const yl_shot *s)
+/* yl_res3: the scaled size of the 3-D residual of shot s against c's
+ * target: the misfits in d and g relative to the bridge's size sin(psi),
+ * in V relative to the target volume. */
+static double yl_res3(const yl_ctx *c, const yl_shot *s)
 {
-    double g0 = s->V_psi * ch->ps, g1 = s->V_P * ch->pp;
-    double m = hypot(g0, g1);
-    ch->zb[0] = s->psi;
-    ch->zb[1] = s->P;
-    ch->n[0] = g0 / m;
-    ch->n[1] = g1 / m;
-    ch->t[0] = -ch->n[1];
-    ch->t[1] = ch->n[0];
+    double ell = sin(s->psi);
+    return fabs(s->d - c->dt) / ell + fabs(s->V - c->vt) / c->vt + fabs(s->g) / ell;
 }
 
-/* yl_chart_point: the point of the fixed-volume curve at tangent distance
- * tau from the chart's base, found by Newton along the normal.  *s receives
- * its shot.  Returns 0, or -1 if shots fail, it does not converge, or the
- * normal offset grows beyond half the tangent step (the step was too long for
- * the curve's bending). */
-static int yl_chart_point(yl_ctx *c, const yl_chart *ch, double tau, yl_shot *s)
+/* yl_newton3: 3-D Newton on (psi, P, s) for (d, V, g) = (target d, target V,
+ * 0) with the fixed-arclength shot, from *z.  Damped: psi and s change by at
+ * most a factor of two per step, and the step is halved until the shot
+ * succeeds and the scaled residual (yl_res3) decreases.  Converged when the
+ * step changes F by less than tol/20 and s by less than tol relative.
+ * Returns 0 with *s and *z, or -1. */
+static int yl_newton3(yl_ctx *c, double *z, yl_shot *s)
 {
-    double sg = 0, prev = INFINITY;
-    for (int it = 0; it < 40; it++) {
-        double psi = ch->zb[0] + (tau * ch->t[0] + sg * ch->n[0]) * ch->ps;
-        double P = ch->zb[1] + (tau * ch->t[1] + sg * ch->n[1]) * ch->pp;
-        if (yl_shoot(c, psi, P, s) != 0) return -1;
-        double rv = s->V - c->vt;
-        /* done at tol/50, or at the integrator's noise floor */
-        if (fabs(rv) <= 0.02 * c->tol * c->vt ||
-            (fabs(rv) <= c->tol * c->vt && fabs(rv) >= 0.5 * prev))
+    double psi = z[0], P = z[1], se = z[2];
+    if (yl_integrate(c, psi, P, se, s) != 0) return -1;
+    double res = yl_res3(c, s);
+    for (int it = 0; it < c->maxit; it++) {
+        double rhs[3] = {-(s->d - c->dt), -(s->V - c->vt), -s->g}, dz[3];
+        if (yl_lin3((const double (*)[3])s->J, rhs, dz) != 0) return -1;
+        double y = sin(psi);
+        double dF = fabs(dz[0]) * (2.0 + 2.0 * fabs(P) * y) + fabs(dz[1]) * y * y;
+        if (dF <= 0.05 * c->tol * yl_fscale(c, psi, P) && fabs(dz[2]) <= c->tol * se) {
+            z[0] = psi;
+            z[1] = P;
+            z[2] = se;
             return 0;
-        prev = fabs(rv);
-        double dv = s->V_psi * ch->ps * ch->n[0] + s->V_P * ch->pp * ch->n[1];
-        if (!(dv != 0)) return -1;
-        sg -= rv / dv;
-        /* a far normal offset means the chart left the curve's neighbourhood */
-        if (fabs(sg) > 0.5 * fabs(tau) + 1e-3) return -1;
+        }
+        double lam = 1.0;
+        if (psi + lam * dz[0] < 0.5 * psi) lam = -0.5 * psi / dz[0];
+        if (psi + lam * dz[0] > 2.0 * psi) lam = psi / dz[0];
+        if (se + lam * dz[2] < 0.5 * se) lam = -0.5 * se / dz[2];
+        if (se + lam * dz[2] > 2.0 * se) lam = se / dz[2];
+        yl_shot t;
+        int ok = -1;
+        for (int k = 0; k < 16; k++, lam *= 0.5) {
+            if (yl_integrate(c, psi + lam * dz[0], P + lam * dz[1], se + lam * dz[2], &t) == 0) {
+                double rn = yl_res3(c, &t);
+                /* near convergence the residual sits at the noise floor */
+                if (rn < res || rn <= 1e-3 * c->tol) { ok = 0; res = rn; break; }
+            }
+        }
+        if (ok != 0) return -1;
+        psi += lam * dz[0];
+        P += lam * dz[1];
+        se += lam * dz[2];
+        *s = t;
     }
     return -1;
 }
 
-/* yl_walk: pseudo-arclength continuation along the curve of fixed volume,
- * from the stable shot *s (with s->d below the target c->dt, which may be
- * +INFINITY) in the direction of rising d.  Stops at the first point where d
- * reaches the target (then 0, with *s that bridge) or where det turns
- * non-negative (the fold: the stability limit).  *dmax receives the largest
- * d found — at the fold, the stability limit, located by Illinois regula
- * falsi on det — or at the edge where the shots stop meeting b (see below).
- * Returns 0, PENDULAR_ENOBRIDGE (the fold or edge comes first), or -1 if the
- * walk failed. */
+/* yl_guess3: a cold start (psi, P, s) for the 3-unknown shot: yl_guess's,
+ * with s replaced by the event shot's placement of b when that shot
+ * succeeds (it ends on b exactly, the arc estimate does not). */
+static void yl_guess(const yl_ctx *c, double *z);
+static void yl_guess3(yl_ctx *c, double *z)
+{
+    yl_shot t;
+    yl_guess(c, z);
+    if (yl_shoot(c, z[0], z[1], &t) == 0) z[2] = t.s;
+}
+
+/* The curve of fixed volume {V = V_t, g = 0} in (psi, P, s), walked in the
+ * scaled coordinates (psi/ps, P/pp, s/ss). */
+typedef struct {
+    double sc[3];      /* scales of psi, P, s */
+    double zb[3];      /* base point (unscaled) */
+    double t[3];       /* unit tangent there (scaled), oriented so that d
+                          rises along it on the stable branch */
+} yl_chart;
+
+/* yl_grad: row i of the shot's Jacobian in the chart's scaled coordinates. */
+static void yl_grad(const yl_chart *ch, const yl_shot *s, int i, double *g)
+{
+    for (int k = 0; k < 3; k++) g[k] = s->J[i][k] * ch->sc[k];
+}
+
+/* yl_chart_at: set chart ch at the shot s: tangent -(grad V x grad g)/norm
+ * in scaled coordinates, so that dd/dtau = -det3 * (product of the scales) /
+ * norm: positive on the stable branch, zero at the fold.  Returns 0, or -1
+ * if the two gradients are parallel. */
+static int yl_chart_at(yl_chart *ch, const yl_shot *s)
+{
+    double a[3], b[3], t[3];
+    yl_grad(ch, s, 1, a);
+    yl_grad(ch, s, 2, b);
+    t[0] = -(a[1] * b[2] - a[2] * b[1]);
+    t[1] = -(a[2] * b[0] - a[0] * b[2]);
+    t[2] = -(a[0] * b[1] - a[1] * b[0]);
+    double m = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    if (!(m > 0) || !isfinite(m)) return -1;
+    ch->zb[0] = s->psi;
+    ch->zb[1] = s->P;
+    ch->zb[2] = s->s;
+    for (int k = 0; k < 3; k++) ch->t[k] = t[k] / m;
+    return 0;
+}
+
+/* yl_chart_point: the point of the fixed-volume curve whose tangent
+ * coordinate in the chart is tau (pseudo-arclength: Newton on V = V_t,
+ * g = 0 and t.(z - zb) = tau).  *s receives its shot.  Returns 0, or -1 if
+ * shots fail, it does not converge, or the offset normal to the tangent
+ * grows beyond half the tangent step (the step was too long for the
+ * curve's bending). */
+static int yl_chart_point(yl_ctx *c, const yl_chart *ch, double tau, yl_shot *s)
+{
+    double w[3], prev = INFINITY;
+    for (int k = 0; k < 3; k++) w[k] = tau * ch->t[k];
+    for (int it = 0; it < 40; it++) {
+        double z[3];
+        for (int k = 0; k < 3; k++) z[k] = ch->zb[k] + w[k] * ch->sc[k];
+        if (yl_integrate(c, z[0], z[1], z[2], s) != 0) return -1;
+        double A[3][3], rhs[3], dw[3];
+        yl_grad(ch, s, 1, A[0]);
+        yl_grad(ch, s, 2, A[1]);
+        for (int k = 0; k < 3; k++) A[2][k] = ch->t[k];
+        rhs[0] = -(s->V - c->vt);
+        rhs[1] = -s->g;
+        rhs[2] = tau - (w[0] * ch->t[0] + w[1] * ch->t[1] + w[2] * ch->t[2]);
+        if (yl_lin3((const double (*)[3])A, rhs, dw) != 0) return -1;
+        double step = fmax(fabs(dw[0]), fmax(fabs(dw[1]), fabs(dw[2])));
+        /* done at tol/50, or at the integrator's noise floor */
+        if (step <= 0.02 * c->tol || (step <= c->tol && step >= 0.5 * prev)) return 0;
+        prev = step;
+        for (int k = 0; k < 3; k++) w[k] += dw[k];
+        double off = 0, along = w[0] * ch->t[0] + w[1] * ch->t[1] + w[2] * ch->t[2];
+        for (int k = 0; k < 3; k++) off = fmax(off, fabs(w[k] - along * ch->t[k]));
+        if (off > 0.5 * fabs(tau) + 1e-3) return -1;
+    }
+    return -1;
+}
+
+/* yl_walk: pseudo-arclength continuation along the curve of fixed volume in
+ * (psi, P, s), from the stable shot *s (with s->d below the target c->dt,
+ * which may be +INFINITY) in the direction of rising d.  Stops at the first
+ * point where d reaches the target (then 0, with *s that bridge) or where
+ * det3 turns non-negative (the fold: the stability limit).  *dmax receives
+ * the largest d found — at the fold, located by Illinois regula falsi on
+ * det3.  No event is picked along the way, so the walk goes on through
+ * places where the placement of b turns tangential.  Returns 0,
+ * PENDULAR_ENOBRIDGE (the fold comes first), or -1 if the walk failed. */
 static int yl_walk(yl_ctx *c, yl_shot *s, double *dmax)
 {
     yl_chart ch;
     yl_shot t;
-    ch.ps = s->psi;
-    ch.pp = fmax(fabs(s->P), 1.0 / sin(s->psi));
     double h = 0.05;
     *dmax = s->d;
-    for (int step = 0; step < 400; step++) {
-        yl_chart_at(&ch, s);
-        double slope = s->d_psi * ch.ps * ch.t[0] + s->d_P * ch.pp * ch.t[1];
+    for (int step = 0; step < 600; step++) {
+        ch.sc[0] = s->psi;
+        ch.sc[1] = fmax(fabs(s->P), 1.0 / sin(s->psi));
+        ch.sc[2] = s->s;
+        if (yl_chart_at(&ch, s) != 0) return -1;
+        double gd[3];
+        yl_grad(&ch, s, 0, gd);
+        double slope = gd[0] * ch.t[0] + gd[1] * ch.t[1] + gd[2] * ch.t[2];
         double tau = h;
         if (isfinite(c->dt) && slope > 0 && (c->dt - s->d) / slope < h)
             tau = 1.05 * (c->dt - s->d) / slope; /* aim just past the target */
         if (yl_chart_point(c, &ch, tau, &t) != 0) {
             h *= 0.5;
-            /* The walk cannot go on: the family, with b placed at the
-             * rising crossing of g, ends where g only touches zero (the two
-             * placements of b merge; this happens at large contact angles
-             * and P > 0).  Report that edge as the end of existence. */
-            if (h < 1e-7) return *dmax >= c->dt ? -1 : PENDULAR_ENOBRIDGE;
+            if (h < 1e-7) return -1;
             continue;
         }
         int past_fold = !yl_stable(&t);
@@ -443,15 +624,15 @@ static int yl_walk(yl_ctx *c, yl_shot *s, double *dmax)
         double a = 0, b = tau;
         yl_shot sa = *s, sb = t;
         if (past_fold) {
-            double fa = yl_det(&sa), fb = yl_det(&sb);
+            double fa = yl_det3(&sa), fb = yl_det3(&sb);
             int side = 0;
             for (int it = 0; it < 100 && b - a > 1e-7 * tau; it++) {
                 double m = (a * fb - b * fa) / (fb - fa);
                 if (!(m > a && m < b)) m = 0.5 * (a + b);
                 double fm;
                 if (yl_chart_point(c, &ch, m, &t) != 0) fm = 1.0; /* as beyond */
-                else fm = yl_det(&t);
-                if (t.d > *dmax && fm < 0) *dmax = t.d;
+                else fm = yl_det3(&t);
+                if (fm < 0 && t.d > *dmax) *dmax = t.d;
                 if (fm < 0) {
                     a = m; sa = t; fa = fm;
                     if (side == -1) fb *= 0.5;
@@ -498,10 +679,13 @@ static int yl_walk(yl_ctx *c, yl_shot *s, double *dmax)
     return -1;
 }
 
-/* yl_guess: a cold start (psi, P).  The filling angle from the liquid in
+/* yl_guess: a cold start (psi, P, s).  The filling angle from the liquid in
  * the gap of two paraboloids (contact radius a with
- * a^2 = R d (sqrt(1 + 2V/(pi R d^2)) - 1), R = 2r/(1+r)), the pressure from a
- * circular meridian spanning the gap at the contact angles. */
+ * a^2 = R d (sqrt(1 + 2V/(pi R d^2)) - 1), R = 2r/(1+r)); the meridian taken
+ * as a circular arc between the two contact points, leaving a at theta_a and
+ * meeting b at theta_b: its turning and chord give the arclength s and the
+ * curvature, and P = (mean azimuthal curvature of the ends) - (meridian
+ * curvature). */
 static void yl_guess(const yl_ctx *c, double *z)
 {
     double r = c->r, R = 2.0 * r / (1.0 + r), d = c->dt, V = c->vt;
@@ -510,13 +694,16 @@ static void yl_guess(const yl_ctx *c, double *z)
     double a = sqrt(a2);
     if (a > 0.9 * r) a = 0.9 * r;
     double psi = asin(a), chi = asin(a / r);
-    double H = d + (1.0 - cos(psi)) + r * (1.0 - cos(chi));
-    double den = cos(c->ta + psi) + cos(c->tb + chi);
-    double rho = H / fmax(den, 0.1);
-    double yn = a - rho * (1.0 - sin(c->ta + psi));
-    if (yn < 0.3 * a) yn = 0.3 * a;
+    double L = 1.0 + d + r;
+    double xa = cos(psi), ya = sin(psi), xb = L - r * cos(chi), yb = r * sin(chi);
+    double pa = psi + c->ta - 0.5 * YL_PI, pb = 0.5 * YL_PI - c->tb - chi;
+    double turn = pb - pa, chord = hypot(xb - xa, yb - ya);
+    double half = 0.5 * turn;
+    double s = fabs(half) > 1e-8 ? chord * half / sin(half) : chord;
+    double kappa = turn / s;
     z[0] = psi;
-    z[1] = 1.0 / yn - 1.0 / rho;
+    z[1] = 0.5 * (cos(pa) / ya + cos(pb) / yb) - kappa;
+    z[2] = s;
 }
 
 /* yl_setup: fill the problem context of nc at tolerance tol. */
@@ -535,10 +722,66 @@ static void yl_setup(yl_ctx *c, const pendular_ncase *nc, const pendular_options
     c->shots = 0;
 }
 
-/* yl_find: the stable bridge of c's target.  Tries Newton from the warm state
- * (a tangent predictor along d), then from the cold guess, keeping a result
- * only if it is on the stable branch; otherwise runs the bracketed search.
- * Returns 0 with *s and z, PENDULAR_ENOBRIDGE, or -1 (no convergence). */
+/* yl_grow: the stable bridge at contact (d = 0) holding c->vt, by
+ * continuation in the volume with the 3-unknown shot: a start at a volume
+ * small enough for the cold guess (from c->vt down by factors of 100), then
+ * steps up in V (a factor of 4 at most, halved in log on failure), each
+ * predicted by extrapolating (ln psi, P, ln s) in ln V from the last two
+ * bridges.  c->dt is 0 on entry.  Returns 0 with *s and z (psi, P, s), or
+ * -1. */
+static int yl_grow(yl_ctx *c, double *z, yl_shot *s)
+{
+    double vt = c->vt, v = vt, zp[3] = {0}, vp = 0;
+    int have_prev = 0, found = 0;
+    for (int k = 0; k < 6; k++, v *= 1e-2) {
+        if (v < 1e-16) break;
+        c->vt = v;
+        yl_guess(c, z);
+        if (yl_newton(c, z, s) == 0 && yl_stable(s)) { z[2] = s->s; found = 1; break; }
+        yl_guess3(c, z);
+        if (yl_newton3(c, z, s) == 0 && yl_stable(s)) { found = 1; break; }
+    }
+    if (!found) { c->vt = vt; return -1; }
+    double q = log(4.0);
+    for (int step = 0; step < 400 && v < vt; step++) {
+        double vn = fmin(vt, v * exp(q)), zn[3];
+        if (have_prev) {
+            double f = log(vn / v) / log(v / vp);
+            zn[0] = z[0] * exp(f * log(z[0] / zp[0]));
+            zn[1] = z[1] + f * (z[1] - zp[1]);
+            zn[2] = z[2] * exp(f * log(z[2] / zp[2]));
+        } else {
+            double f = log(vn / v);
+            zn[0] = z[0] * exp(0.25 * f);
+            zn[1] = z[1];
+            zn[2] = z[2] * exp(0.5 * f);
+        }
+        yl_shot t;
+        c->vt = vn;
+        if (yl_newton3(c, zn, &t) == 0 && yl_stable(&t)) {
+            for (int i = 0; i < 3; i++) zp[i] = z[i];
+            vp = v;
+            have_prev = 1;
+            for (int i = 0; i < 3; i++) z[i] = zn[i];
+            *s = t;
+            v = vn;
+            q = fmin(2.0 * q, log(4.0));
+        } else {
+            q *= 0.5;
+            if (q < 1e-4) break;
+        }
+    }
+    c->vt = vt;
+    return v >= vt ? 0 : -1;
+}
+
+/* yl_find: the stable bridge of c's target.  Tries 2-D Newton with the
+ * event shot from the warm state (a tangent predictor along d), then from
+ * the cold guess; then 3-D Newton from the cold guess; keeping a result only
+ * if it is on the stable branch.  Otherwise the robust path: the bridge at
+ * contact by continuation in volume (yl_grow), then continuation in d along
+ * the curve of fixed volume (yl_walk), polished by 3-D Newton.
+ * Returns 0 with *s and z (psi, P, s), PENDULAR_ENOBRIDGE, or -1. */
 static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *s)
 {
     if (warm && isfinite(warm->state[0]) && warm->state[0] > 0 && warm->state[0] < YL_PI &&
@@ -548,30 +791,34 @@ static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *
         z[0] = warm->state[0] + warm->state[4] * dd;
         z[1] = warm->state[1] + warm->state[5] * dd;
         if (!(z[0] > 0.5 * warm->state[0])) { z[0] = warm->state[0]; z[1] = warm->state[1]; }
-        if (yl_newton(c, z, s) == 0 && yl_stable(s)) return 0;
+        if (yl_newton(c, z, s) == 0 && yl_stable(s)) { z[2] = s->s; return 0; }
         z[0] = warm->state[0];
         z[1] = warm->state[1];
-        if (yl_newton(c, z, s) == 0 && yl_stable(s)) return 0;
+        if (yl_newton(c, z, s) == 0 && yl_stable(s)) { z[2] = s->s; return 0; }
     }
     yl_guess(c, z);
-    if (yl_newton(c, z, s) == 0 && yl_stable(s)) return 0;
-    /* the robust path: the stable bridge at contact, then continuation in d
-     * along the curve of fixed volume */
-    if (c->dt == 0) return -1;
+    if (yl_newton(c, z, s) == 0 && yl_stable(s)) { z[2] = s->s; return 0; }
+    yl_guess3(c, z);
+    if (yl_newton3(c, z, s) == 0 && yl_stable(s)) return 0;
+    /* the robust path */
     double dt = c->dt, dmax;
     c->dt = 0;
-    yl_guess(c, z);
-    int rc = yl_newton(c, z, s) == 0 && yl_stable(s) ? 0 : -1;
+    int rc = yl_grow(c, z, s);
     c->dt = dt;
     if (rc != 0) return -1;
+    if (dt == 0) return 0;
     rc = yl_walk(c, s, &dmax);
     if (rc != 0) return rc;
     z[0] = s->psi;
     z[1] = s->P;
-    /* polish with 2-D Newton (quadratic), keeping it only if still stable */
-    double w[2] = {z[0], z[1]};
+    z[2] = s->s;
+    /* polish with 3-D Newton (quadratic), keeping it only if still stable */
+    double w[3] = {z[0], z[1], z[2]};
     yl_shot t;
-    if (yl_newton(c, w, &t) == 0 && yl_stable(&t)) { z[0] = w[0]; z[1] = w[1]; *s = t; }
+    if (yl_newton3(c, w, &t) == 0 && yl_stable(&t)) {
+        for (int i = 0; i < 3; i++) z[i] = w[i];
+        *s = t;
+    }
     return 0;
 }
 
@@ -594,7 +841,7 @@ static pendular_status yl_solve(const pendular_ncase *nc, const pendular_options
 {
     yl_ctx c;
     yl_shot s;
-    double z[2];
+    double z[3];
     yl_setup(&c, nc, o, tol);
     int rc = yl_find(&c, warm, z, &s);
     if (rc == PENDULAR_ENOBRIDGE)
@@ -627,13 +874,15 @@ static pendular_status yl_solve(const pendular_ncase *nc, const pendular_options
     out->centre_y = s.yn + rho * cos(s.phin);
     out->iterations = c.shots;
     out->residual = res;
-    double det = s.d_psi * s.V_P - s.d_P * s.V_psi;
+    /* the tangent of the fixed-volume family in d: J (dpsi, dP, ds) = (1, 0, 0) */
+    double e1[3] = {1, 0, 0}, w[3];
+    if (yl_lin3((const double (*)[3])s.J, e1, w) != 0) w[0] = w[1] = 0;
     out->state[0] = psi;
     out->state[1] = P;
     out->state[2] = s.d;
     out->state[3] = nc->volume;
-    out->state[4] = det != 0 ? s.V_P / det : 0;
-    out->state[5] = det != 0 ? -s.V_psi / det : 0;
+    out->state[4] = w[0];
+    out->state[5] = w[1];
     for (int i = 4; i < 6; i++)
         if (!isfinite(out->state[i])) out->state[i] = 0;
     if (!(isfinite(Fa) && isfinite(res) && isfinite(out->centre_x) && isfinite(out->centre_y)))
@@ -652,7 +901,7 @@ static pendular_status yl_limit(const pendular_ncase *nc, const pendular_options
 {
     yl_ctx c;
     yl_shot s;
-    double z[2], dmax = 0;
+    double z[3], dmax = 0;
     pendular_ncase n0 = *nc;
     n0.separation = 0;
     yl_setup(&c, &n0, o, tol);

@@ -247,7 +247,15 @@ static void test_young_laplace_sparse(void **state)
                         o.model = "young-laplace";
                         assert_int_equal(pendular_rupture_distance(&nc, NULL, &d_rup, NULL), 0);
                         nc.separation = 1.2 * d_rup * k / 4.0;
-                        if (nc.volume > 0.05 * pow(nc.radius_ratio, 3)) continue;
+                        /* Skipped: only r = 0.05 with V* = 0.1 (800 r^3, 190 times the
+                         * small sphere's own volume).  There the liquid engulfs sphere b:
+                         * at contact the family's filling angle on b passes 140 deg near
+                         * V* = 0.01 and the family ends (det J = 0) near V* = 0.017 with
+                         * the contact line approaching b's far pole; whether a bridge with
+                         * a contact line on b exists beyond that (at d > 0) is not
+                         * established, so the solve reports "not converged" there rather
+                         * than claim "no bridge". */
+                        if (nc.volume > 100 * pow(nc.radius_ratio, 3)) continue;
                         pendular_status st = pendular_solve(&nc, &o, NULL, &nr, &e);
                         check_finite(&nr, &nc, "young-laplace");
                         n++;

@@ -6,7 +6,8 @@
  * agrees at the neck and both contact lines, the default tolerance delivers
  * it, warm starts change only the work, the small-volume Derjaguin limit,
  * exchange of the contact angles, the stability limit (rupture "model") and
- * no-bridge beyond it, and the physical API end to end.
+ * no-bridge beyond it (also at theta = 60 deg), hard corners of the domain
+ * (angles near 90 deg, r = 0.05) and the physical API end to end.
  */
 #include "testutil.h"
 
@@ -184,6 +185,47 @@ static void test_stability_limit(void **state)
     assert_string_equal(e.field, "separation");
 }
 
+/* Hard corners of the domain that once failed to converge: contact angles
+ * near 90 deg on both spheres (the meniscus leaves the contact line almost
+ * along the gap), very unequal spheres, bridges comparable to the small
+ * sphere.  Each must solve, with the first integral agreeing along the
+ * profile. */
+static void test_hard_cases(void **state)
+{
+    (void)state;
+    static const double cases[][5] = {
+        {0.05, 0, 1e-9, 89, 89},        {0.05, 0, 2.15443e-4, 89, 89}, {0.05, 0, 2.15443e-4, 0, 0},
+        {1, 0, 4.64159e-7, 89, 89},     {1, 0.0319526, 2.15443e-4, 89, 89},
+        {0.3, 0, 0.1, 89, 89},          {0.667, 0, 0.1, 0, 89},        {1, 0, 1e-9, 89, 89},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        const double *c = cases[i];
+        pendular_nresult o;
+        solve_n(c[0], c[1], c[2], c[3], c[4], 0, NULL, &o);
+        if (!(o.residual < 1e-7)) fail_msg("case %zu: first integral spread %g", i, o.residual);
+        assert_true(isfinite(o.force) && o.filling_angle_a > 0 && o.filling_angle_b > 0);
+    }
+}
+
+/* The stability limit at a large contact angle (theta = 60 deg, where the
+ * bridge near the limit has P > 0 and the placement of sphere b turns
+ * tangential): the continuation in (psi, P, s) passes that point, a bridge
+ * solves at 0.999 of the limit and none at 1.001. */
+static void test_stability_limit_large_angle(void **state)
+{
+    (void)state;
+    pendular_ncase nc = {1, 0, 1e-3, 60, 60};
+    double d = 0;
+    pendular_error e = {0};
+    assert_int_equal(YL.limit(&nc, NULL, 1e-10, &d, &e), PENDULAR_OK);
+    assert_true(d > 0.12 && d < 0.16);
+    pendular_nresult o;
+    solve_n(1, 0.999 * d, 1e-3, 60, 60, 0, NULL, &o);
+    assert_true(o.pressure > 0);
+    nc.separation = 1.001 * d;
+    assert_int_equal(YL.solve(&nc, NULL, 1e-8, NULL, &o, &e), PENDULAR_ENOBRIDGE);
+}
+
 /* End to end through pendular_force: rupture "model" uses the stability
  * limit; labels may come in either order. */
 static void test_physical_api(void **state)
@@ -213,6 +255,7 @@ int main(void)
         cmocka_unit_test(test_tolerance_delivered), cmocka_unit_test(test_warm_start),
         cmocka_unit_test(test_derjaguin_limit),     cmocka_unit_test(test_angle_exchange),
         cmocka_unit_test(test_stability_limit),     cmocka_unit_test(test_physical_api),
+        cmocka_unit_test(test_hard_cases),          cmocka_unit_test(test_stability_limit_large_angle),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
