@@ -361,6 +361,18 @@ pendular_status pendular_force(const pendular_case *c, const pendular_options *o
     return PENDULAR_OK;
 }
 
+/* log_between: the point a fraction f of the way from lo to hi on a log
+ * scale (0 < lo < hi, both finite).  lo * pow(hi / lo, f) as ever, unless
+ * the ratio overflows (a denormal lo), which gave Inf separations; then the
+ * logarithms are interpolated instead, clamped to [lo, hi]. */
+static double log_between(double lo, double hi, double f)
+{
+    double q = hi / lo;
+    if (isfinite(q)) return lo * pow(q, f);
+    double a = log(lo), x = exp(a + (log(hi) - a) * f);
+    return fmin(fmax(x, lo), hi);
+}
+
 /* curve_separation: the i-th of n separations from d_min to d_max (see
  * pendular_curve_normalised for the log spacing from 0). */
 static double curve_separation(size_t i, size_t n, double d_min, double d_max,
@@ -369,10 +381,11 @@ static double curve_separation(size_t i, size_t n, double d_min, double d_max,
     if (i == n - 1) return d_max;
     double f = (double)i / (double)(n - 1);
     if (spacing == PENDULAR_LINEAR) return d_min + (d_max - d_min) * f;
-    if (d_min > 0.0) return d_min * pow(d_max / d_min, f);
+    if (d_min > 0.0) return log_between(d_min, d_max, f);
     if (i == 0) return 0.0;
-    double lo = d_max * 1e-6;
-    return lo * pow(d_max / lo, (double)(i - 1) / (double)(n - 2));
+    double lo = d_max * 1e-6, g = (double)(i - 1) / (double)(n - 2);
+    if (!(lo > 0.0)) return d_max * g; /* d_max so tiny that lo underflows to 0 */
+    return log_between(lo, d_max, g);
 }
 
 /* curve_sink: receives the i-th point of a curve. */
@@ -401,7 +414,17 @@ static pendular_status curve_core(const pendular_ncase *nc, const pendular_optio
         return pendular_fail(err, PENDULAR_EINVAL, "separation_min",
                              "separation_min must be a finite number >= 0");
     pendular_options e = effective(o);
-    if ((st = rupture_unchecked(&c, &e, d_rup, err))) return st;
+    if ((st = rupture_unchecked(&c, &e, d_rup, err))) {
+        /* without a rupture distance no point can be solved: every point
+           carries the failure (and its separation when the range is given),
+           rather than being left unwritten */
+        pendular_nresult none;
+        memset(&none, 0, sizeof none);
+        int known = isfinite(d_max) && d_max > d_min;
+        for (size_t i = 0; i < n; i++)
+            sink(ctx, i, known ? curve_separation(i, n, d_min, d_max, spacing) : 0.0, &none, st);
+        return st;
+    }
     if (d_max < 0.0) d_max = *d_rup;
     if (!isfinite(d_max) || !(d_max > d_min))
         return pendular_fail(err, PENDULAR_EINVAL, "separation_max",

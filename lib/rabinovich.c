@@ -22,8 +22,10 @@
  * Fields: force; force_pressure and force_tension are the two terms above;
  * filling_angle_a and _b are both alpha, the half-filling angle of the
  * effective sphere (the true angle when r = 1).  Pressure, neck, meridian and
- * centre have no meaning in the closed form and are 0.  No rupture law of
- * its own (limit = NULL: rupture "model" gives PENDULAR_ENOTSUP).
+ * centre have no meaning in the closed form and are 0.  A volume so large
+ * for the effective sphere that alpha >= 180 degrees is PENDULAR_ENOTSUP.
+ * No rupture law of its own (limit = NULL: rupture "model" gives
+ * PENDULAR_ENOTSUP).
  */
 #include <math.h>
 
@@ -52,6 +54,14 @@ static pendular_status rabinovich_solve(const pendular_ncase *nc, const pendular
     if (!isfinite(fp + ft))
         return pendular_fail(err, PENDULAR_EBADFUNC, NULL,
                              "The Rabinovich closed form gave a non-finite force.");
+    /* A bridge this large for the effective sphere (V* >> R*^3) gives a
+       "half-filling angle" of 180 degrees or more, which no bridge has: the
+       closed form does not cover it (found by tests/fuzz/fuzz_solver). */
+    if (alpha >= RB_PI)
+        return pendular_fail(err, PENDULAR_ENOTSUP, "volume",
+                             "The Rabinovich closed form does not cover this bridge: its "
+                             "half-filling angle would be %.4g degrees.",
+                             alpha / PENDULAR_DEG);
     out->force = fp + ft;
     out->force_tension = ft;
     out->force_pressure = fp;
