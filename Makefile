@@ -26,6 +26,8 @@ SRV_OBJ    := $(SRV_SRC:%.c=$(B)/obj/%.o)
 SRV_OBJ    += $(B)/obj/$(B)/gen/openapi_spec.o
 TEST_SRC   := $(wildcard tests/test_*.c)
 TEST_BIN   := $(TEST_SRC:tests/%.c=$(B)/tests/%)
+# Shell-script tests (e.g. the fuzz smoke), run by run_tests.sh after the binaries.
+TEST_SH    := $(wildcard tests/test_*.sh)
 BENCH_SRC  := $(wildcard tests/bench/*.c)
 BENCH_BIN  := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 SRV_LIBS   := -lmicrohttpd -ljansson -lsqlite3 -lpthread
@@ -76,7 +78,7 @@ deps:
 # Each test binary runs from the repo root (tests read ../shared/data and api/).
 test: deps
 	@$(MAKE) --no-print-directory all tests
-	@sh tests/run_tests.sh $(B) $(TEST_BIN)
+	@sh tests/run_tests.sh $(B) $(TEST_BIN) $(TEST_SH)
 
 run: deps
 	@$(MAKE) --no-print-directory server
