@@ -1,7 +1,8 @@
 #!/bin/sh
 # test_fuzz_smoke.sh — the fuzz smoke of `make test`: build the libFuzzer
 # targets of tests/fuzz/ into $PENDULAR_BUILD/fuzz and run each for
-# FUZZ_SMOKE_SECONDS (default 5) on a copy of its seed corpus.  Run by
+# FUZZ_SMOKE_SECONDS (default 5) on a copy of its seed corpus, with the
+# fixed seed FUZZ_SEED (default 1) so that a failure repeats.  Run by
 # tests/run_tests.sh like the test binaries (a test_*.sh is run with sh),
 # so its result counts in the summary.  Fails on any crash, sanitizer report
 # or leak.  When clang's libFuzzer runtime is not installed (tests/deps.sh
@@ -19,4 +20,4 @@ if ! "${FUZZ_CC:-clang}" -fsanitize=fuzzer "$probe/p.c" -o "$probe/p" >/dev/null
     exit 0
 fi
 rm -rf "$probe"
-exec sh tests/fuzz/run_fuzz.sh "$B" "${FUZZ_SMOKE_SECONDS:-5}"
+FUZZ_SEED=${FUZZ_SEED:-1} exec sh tests/fuzz/run_fuzz.sh "$B" "${FUZZ_SMOKE_SECONDS:-5}"

@@ -25,7 +25,8 @@
  *     residual or neck radius, a filling angle outside [0, 180], a ruptured
  *     result with a force, or "ruptured" that disagrees with d > d_rup;
  *   - the a/b swap changes the status or a single bit of F*;
- *   - a warm start from a neighbour changes F* beyond the tolerance.
+ *   - a warm start from a neighbour changes F* beyond the tolerance, or
+ *     whether a bridge exists at all.
  * Iteration caps are kept small (at most 30, 6 for young-laplace, whose
  * iterations each shoot an ODE) and increments at most 40 so that one input
  * costs milliseconds, not seconds.
@@ -335,6 +336,9 @@ static void fuzz_normalised(const pendular_ncase *nc, const pendular_options *o,
     check(status_ok(sw), "warm pendular_solve status outside the enum");
     if (sw != PENDULAR_OK) check_error(&e, sw);
     check_nresult(&warm, sw, nc);
+    check(!((st == PENDULAR_OK && sw == PENDULAR_ENOBRIDGE) ||
+            (st == PENDULAR_ENOBRIDGE && sw == PENDULAR_OK)),
+          "a warm start changed whether a bridge exists");
     if (st == PENDULAR_OK && sw == PENDULAR_OK && !cold.ruptured) {
         double tol = o->tolerance > 0.0 ? o->tolerance : 1e-10;
         double scale = fmax(fabs(cold.force), 1e-3);

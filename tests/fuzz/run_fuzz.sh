@@ -13,7 +13,9 @@
 # input is kept as BUILD/fuzz/artifacts/NAME-crash-* (replay it with
 # BUILD/fuzz/fuzz_NAME FILE).  Prints one line per target: executions,
 # executions per second, seed and final corpus sizes; exits non-zero if any
-# target failed.  FUZZ_CC overrides the compiler (default clang).
+# target failed.  FUZZ_CC overrides the compiler (default clang); FUZZ_SEED
+# fixes libFuzzer's random seed (the smoke of make test uses 1, so a run is
+# repeatable; unset, every run explores differently).
 set -u
 B=${1:-build}
 SECS=${2:-60}
@@ -66,12 +68,13 @@ run() {
     tmp=$(mktemp -d "${TMPDIR:-/tmp}/pendular-fuzz-$name.XXXXXX") || return 1
     mkdir "$tmp/corpus" && cp "$seed"/* "$tmp/corpus/" 2>/dev/null
     rm -f "$OUT/artifacts/$name-"* # only this run's findings are listed
-    dict=""
-    [ -f "tests/fuzz/$name.dict" ] && dict="-dict=tests/fuzz/$name.dict"
+    opts=""
+    [ -f "tests/fuzz/$name.dict" ] && opts="-dict=tests/fuzz/$name.dict"
+    [ -n "${FUZZ_SEED:-}" ] && opts="$opts -seed=$FUZZ_SEED"
     # shellcheck disable=SC2086
     "$OUT/fuzz_$name" -max_total_time="$SECS" -timeout=20 -rss_limit_mb=2048 \
         -max_len=4096 -print_final_stats=1 -artifact_prefix="$OUT/artifacts/$name-" \
-        $dict "$tmp/corpus" >"$tmp/log" 2>&1
+        $opts "$tmp/corpus" >"$tmp/log" 2>&1
     rc=$?
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$tmp/log")
     rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$tmp/log")
