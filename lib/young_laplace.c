@@ -24,9 +24,16 @@
  * (the same on every cross-section), reported from the contact line on a; it
  * is also evaluated at the neck and at b, and the largest relative spread of
  * the three is the result's `residual`.  Only the stable (physical) branch is
- * returned: along a family of fixed volume, d(psi) rises to a maximum — the
- * stability limit, which is this model's rupture distance (`limit`) — and the
- * stable bridges are those with dd/dpsi < 0.
+ * returned: along a family of fixed volume, starting from the bridge at
+ * contact, the first point where det3 (below) vanishes is the stability limit,
+ * this model's rupture distance (`limit`).  It is either the fold (d(psi) at
+ * its maximum) or, for equal spheres and angles at large angles, the
+ * symmetry-breaking branch point where the placement of b (and by symmetry
+ * of a) turns tangential: asymmetric bridges branch off there towards
+ * smaller d (subcritical), so no stable bridge lies beyond it, although d
+ * keeps rising along the then unstable symmetric family (r = 1, theta = 60,
+ * V* = 1e-3: branch point 0.143633, symmetric fold 0.162942; checked by an
+ * independent neck-parametrised computation, see the tests).
  *
  * The robust path.  Where the event shot cannot be used (the crossing of g
  * turns tangential at large contact angles with P > 0, or the cold guess
@@ -585,9 +592,10 @@ static int yl_chart_point(yl_ctx *c, const yl_chart *ch, double tau, yl_shot *s)
  * (psi, P, s), from the stable shot *s (with s->d below the target c->dt,
  * which may be +INFINITY) in the direction of rising d.  Stops at the first
  * point where d reaches the target (then 0, with *s that bridge) or where
- * det3 turns non-negative (the fold: the stability limit).  *dmax receives
- * the largest d found — at the fold, located by Illinois regula falsi on
- * det3.  No event is picked along the way, so the walk goes on through
+ * det3 turns non-negative (a fold or a symmetry-breaking branch point: the
+ * stability limit).  *dmax receives the largest stable d found — at that
+ * zero of det3, located by Illinois regula falsi on det3 (and, where chart
+ * points near a branch point fail, by a secant extrapolation of det3).  No event is picked along the way, so the walk goes on through
  * places where the placement of b turns tangential.  Returns 0,
  * PENDULAR_ENOBRIDGE (the fold comes first), or -1 if the walk failed. */
 static int yl_walk(yl_ctx *c, yl_shot *s, double *dmax)
@@ -625,13 +633,15 @@ static int yl_walk(yl_ctx *c, yl_shot *s, double *dmax)
         yl_shot sa = *s, sb = t;
         if (past_fold) {
             double fa = yl_det3(&sa), fb = yl_det3(&sb);
-            int side = 0;
+            int side = 0, assumed = 0; /* assumed: b's det3 >= 0 is a failed point's */
             for (int it = 0; it < 100 && b - a > 1e-7 * tau; it++) {
                 double m = (a * fb - b * fa) / (fb - fa);
                 if (!(m > a && m < b)) m = 0.5 * (a + b);
                 double fm;
-                if (yl_chart_point(c, &ch, m, &t) != 0) fm = 1.0; /* as beyond */
+                int ok = yl_chart_point(c, &ch, m, &t) == 0;
+                if (!ok) fm = 1.0; /* as beyond */
                 else fm = yl_det3(&t);
+                if (fm >= 0) assumed = !ok;
                 if (fm < 0 && t.d > *dmax) *dmax = t.d;
                 if (fm < 0) {
                     a = m; sa = t; fa = fm;
@@ -644,6 +654,29 @@ static int yl_walk(yl_ctx *c, yl_shot *s, double *dmax)
                 }
             }
             if (sa.d > *dmax) *dmax = sa.d;
+            /* At a symmetry-breaking branch point (equal spheres and angles:
+             * the placement of b turns tangential there) two curves of fixed
+             * volume cross, so chart points within ~(noise/tol) of it have a
+             * nearly singular system and fail; the bracket then closes on a
+             * failed point short of the zero of det3, and since d is not
+             * stationary there (unlike at a fold) that gap shows in d.  Then
+             * the zero is taken from the secant of det3 through a and a
+             * converged point a - h behind it, and d is continued to it
+             * along the same secant.  Used only when that zero lies just
+             * beyond a (within 1e-3 tau), and it can only raise *dmax. */
+            if (assumed && a > 0) {
+                double hb = fmin(1e-3 * tau, 0.5 * a);
+                yl_shot sh;
+                if (yl_chart_point(c, &ch, a - hb, &sh) == 0) {
+                    double fh = yl_det3(&sh);
+                    if (fh < fa && fh < 0) {
+                        double dtc = hb * fa / (fh - fa); /* tc - a, >= 0 */
+                        double dd = (sa.d - sh.d) / hb * dtc;
+                        if (dtc > 0 && dtc < 1e-3 * tau && isfinite(dd) && dd > 0)
+                            *dmax = fmax(*dmax, sa.d + dd);
+                    }
+                }
+            }
             if (!(*dmax >= c->dt)) return PENDULAR_ENOBRIDGE;
             /* the target lies on the stable part [0, a] of this chart */
             b = a;
@@ -892,10 +925,11 @@ static pendular_status yl_solve(const pendular_ncase *nc, const pendular_options
 }
 
 /* yl_limit: the model's rupture distance — the stability limit, the largest
- * separation at which a bridge of volume nc->volume exists: the fold of the
- * curve of fixed volume, found by walking it (yl_walk) from the stable bridge
- * at contact with an unreachable target.  d is stationary at the fold, so
- * its error is quadratic in the fold's location. */
+ * separation reached by the stable bridges of volume nc->volume: the first
+ * zero of det3 (a fold, or a symmetry-breaking branch point) on the curve of
+ * fixed volume, found by walking it (yl_walk) from the stable bridge at
+ * contact with an unreachable target.  d is stationary at a fold (error
+ * quadratic in its location) but not at a branch point (error linear). */
 static pendular_status yl_limit(const pendular_ncase *nc, const pendular_options *o,
                                 double tol, double *d_rup, pendular_error *err)
 {

@@ -207,23 +207,48 @@ static void test_hard_cases(void **state)
     }
 }
 
-/* The stability limit at a large contact angle (theta = 60 deg, where the
- * bridge near the limit has P > 0 and the placement of sphere b turns
- * tangential): the continuation in (psi, P, s) passes that point, a bridge
- * solves at 0.999 of the limit and none at 1.001. */
+/* The stability limit at large contact angles, against an independent
+ * computation (a standalone check, not this library: symmetric bridges
+ * parametrised by the neck radius y_n, profile integrated outward from the
+ * mid-plane by fixed-step RK4 to an arclength s, Newton on (P, s) for the
+ * unit sphere's placement at angle theta and V = V*, the family traced in
+ * y_n).  For equal spheres and angles the first loss of stability along the
+ * fixed-volume family is either its fold (largest d) or, at large angles,
+ * the symmetry-breaking branch point where the placement of a sphere turns
+ * tangential (dg/ds = 0; the antisymmetric block of the two-contact
+ * Jacobian); there the asymmetric bridges branch off towards smaller d
+ * (subcritical), so no stable bridge lies beyond it, although d keeps
+ * rising along the (now unstable) symmetric family to its fold: 0.162942 at
+ * theta = 60, V* = 1e-3.  Independent values: theta = 30: fold 0.124460093
+ * (before the branch point, 0.124445507); theta = 60: branch point
+ * 0.143632845; theta = 80: branch point 0.147287946; theta = 60,
+ * V* = 1e-2: branch point 0.313424566.  Lian's (1 + theta/2) V^(1/3) gives
+ * 0.1262, 0.1524, 0.1698 and 0.3283: it overestimates at large angles.  A
+ * bridge solves at 0.999 of the limit (with P > 0) and none at 1.001. */
 static void test_stability_limit_large_angle(void **state)
 {
     (void)state;
-    pendular_ncase nc = {1, 0, 1e-3, 60, 60};
-    double d = 0;
-    pendular_error e = {0};
-    assert_int_equal(YL.limit(&nc, NULL, 1e-10, &d, &e), PENDULAR_OK);
-    assert_true(d > 0.12 && d < 0.16);
-    pendular_nresult o;
-    solve_n(1, 0.999 * d, 1e-3, 60, 60, 0, NULL, &o);
-    assert_true(o.pressure > 0);
-    nc.separation = 1.001 * d;
-    assert_int_equal(YL.solve(&nc, NULL, 1e-8, NULL, &o, &e), PENDULAR_ENOBRIDGE);
+    /* theta, V*, independent limit, tolerance: at theta = 30 the fold and
+     * the branch point are 1.5e-5 apart in d and the library's lies 3.8e-7
+     * (relative) below the independent fold */
+    static const double cases[][4] = {
+        {30, 1e-3, 0.124460093, 1e-6}, {60, 1e-3, 0.143632845, 1e-7},
+        {80, 1e-3, 0.147287946, 1e-7}, {60, 1e-2, 0.313424566, 1e-7},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        double th = cases[i][0], V = cases[i][1];
+        pendular_ncase nc = {1, 0, V, th, th};
+        double d = 0;
+        pendular_error e = {0};
+        assert_int_equal(YL.limit(&nc, NULL, 1e-10, &d, &e), PENDULAR_OK);
+        assert_rel(d, cases[i][2], cases[i][3]);
+        if (th < 60) continue;
+        pendular_nresult o;
+        solve_n(1, 0.999 * d, V, th, th, 0, NULL, &o);
+        assert_true(o.pressure > 0);
+        nc.separation = 1.001 * d;
+        assert_int_equal(YL.solve(&nc, NULL, 1e-8, NULL, &o, &e), PENDULAR_ENOBRIDGE);
+    }
 }
 
 /* End to end through pendular_force: rupture "model" uses the stability
