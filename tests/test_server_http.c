@@ -14,6 +14,8 @@
 #include "pendular.h"
 
 static srv_t cached_srv, fresh_srv;
+static int teardown_failed; /* cmocka 1.1 reports a failed group teardown but
+                               still returns 0: main() returns this too */
 static char cache_file[128];
 
 static const char base_case[] =
@@ -38,6 +40,15 @@ static int teardown(void **state)
 {
     (void)state;
     int a = srv_stop(&cached_srv, SIGTERM), b = srv_stop(&fresh_srv, SIGTERM);
+    const srv_t *both[] = {&cached_srv, &fresh_srv};
+    for (int i = 0; i < 2; i++) /* a bad exit (under make asan: a sanitizer report) */
+        if ((i ? b : a) != 0) {
+            char *log = srv_read_log(both[i]);
+            fprintf(stderr, "pendulard exited with %d; its stderr:\n%s\n", i ? b : a,
+                    log ? log : "(unreadable)");
+            free(log);
+        }
+    teardown_failed = !(a == 0 && b == 0);
     char p[160];
     remove(cache_file);
     snprintf(p, sizeof p, "%s-wal", cache_file);
@@ -545,5 +556,6 @@ int main(void)
         cmocka_unit_test(test_metrics),          cmocka_unit_test(test_log_lines),
         cmocka_unit_test(test_examples),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    int failed = cmocka_run_group_tests(tests, setup, teardown);
+    return failed ? failed : teardown_failed;
 }
