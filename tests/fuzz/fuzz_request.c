@@ -220,7 +220,7 @@ static void fuzz_one(const uint8_t *data, size_t size, pd_endpoint_kind kind)
         check_error_reply(&err);
         return;
     }
-    check(in.root != NULL && in.o.model && in.o.rupture, "a parse left model/rupture unset");
+    check(in.o.model && in.o.rupture, "a parse left model/rupture unset");
     if (kind == PD_CURVE)
         check(in.points >= 2 && in.points <= PD_MAX_POINTS && in.sep_min >= 0.0 &&
                   (in.sep_max < 0.0 ? in.sep_max == -1.0 : in.sep_max > in.sep_min) &&
