@@ -19,7 +19,11 @@
 #include "cache.h"
 
 #define QUEUE_CAP 4096       /* pending puts; beyond this they are dropped */
-#define BATCH_DELAY_NS 2000000L /* the writer lets puts gather for 2 ms */
+/* The writer lets puts gather for 10 ms: at ~25k misses/s that is ~250 rows
+ * per transaction; with 2 ms the writer thread cost 4.1 us of CPU per miss
+ * (BEGIN/COMMIT, WAL page writes), 14 % of a miss, on the cores the workers
+ * need. */
+#define BATCH_DELAY_NS 10000000L
 #define KNOWN_MAX (4u << 20)    /* keys tracked in memory; beyond, no filter */
 
 typedef struct {
@@ -42,7 +46,7 @@ struct pd_cache {
     atomic_int next_reader;
 
     sqlite3 *wdb;
-    sqlite3_stmt *ins;
+    sqlite3_stmt *ins, *begin, *commit;
     pthread_t writer;
     int writer_started;
 
@@ -205,7 +209,9 @@ static size_t take_batch(pd_cache *c)
 static size_t commit_batch(pd_cache *c, size_t from, size_t to)
 {
     size_t n = 0;
-    if (sqlite3_exec(c->wdb, "BEGIN", NULL, NULL, NULL) != SQLITE_OK) {
+    int brc = sqlite3_step(c->begin);
+    sqlite3_reset(c->begin);
+    if (brc != SQLITE_DONE) {
         log_runtime_error(c, c->wdb, "BEGIN");
         return 0;
     }
@@ -223,7 +229,9 @@ static size_t commit_batch(pd_cache *c, size_t from, size_t to)
         }
         n++;
     }
-    if (sqlite3_exec(c->wdb, "COMMIT", NULL, NULL, NULL) != SQLITE_OK) {
+    int crc = sqlite3_step(c->commit);
+    sqlite3_reset(c->commit);
+    if (crc != SQLITE_DONE) {
         log_runtime_error(c, c->wdb, "COMMIT");
         sqlite3_exec(c->wdb, "ROLLBACK", NULL, NULL, NULL);
         return 0;
@@ -276,7 +284,9 @@ pd_cache *pd_cache_open(const char *path, int nreaders)
     c->wdb = open_conn(path, 1, 5000);
     if (!c->wdb) goto err;
     if (sqlite3_prepare_v2(c->wdb, "INSERT OR REPLACE INTO cache(key, value) VALUES(?1, ?2)",
-                           -1, &c->ins, NULL) != SQLITE_OK) {
+                           -1, &c->ins, NULL) != SQLITE_OK ||
+        sqlite3_prepare_v2(c->wdb, "BEGIN", -1, &c->begin, NULL) != SQLITE_OK ||
+        sqlite3_prepare_v2(c->wdb, "COMMIT", -1, &c->commit, NULL) != SQLITE_OK) {
         fprintf(stderr, "pendulard: cache %s unusable (%s); running without a cache\n", path,
                 sqlite3_errmsg(c->wdb));
         goto err;
@@ -322,6 +332,8 @@ void pd_cache_close(pd_cache *c)
         pthread_mutex_destroy(&c->readers[i].mu);
     }
     sqlite3_finalize(c->ins);
+    sqlite3_finalize(c->begin);
+    sqlite3_finalize(c->commit);
     sqlite3_close(c->wdb); /* the last close checkpoints and removes the WAL */
     pthread_mutex_destroy(&c->qmu);
     pthread_rwlock_destroy(&c->known_lk);

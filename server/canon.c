@@ -8,15 +8,15 @@
 #include <string.h>
 
 #include "canon.h"
+#include "numfmt.h"
 
 /* pd_round12: see canon.h.  glibc's printf/strtod are correctly rounded, so
- * the result depends only on x. */
+ * the result depends only on x; pd_round_sig12 computes the same value
+ * without them (numfmt.c). */
 double pd_round12(double x)
 {
-    char buf[40];
     if (x != x || x - x != 0.0) return x; /* NaN or infinite */
-    snprintf(buf, sizeof buf, "%.12g", x);
-    double y = strtod(buf, NULL);
+    double y = pd_round_sig12(x);
     return y == 0.0 ? 0.0 : y;
 }
 
@@ -30,22 +30,45 @@ void pd_canon_ncase(pendular_ncase *nc)
     nc->contact_angle_b = pd_round12(nc->contact_angle_b);
 }
 
-/* params_key: the part shared by force and curve keys.  Returns the length
- * written, or -1 on overflow. */
+/* params_key: the part shared by force and curve keys, the text of
+ * "%s%d|s%d|m%zu:%s|u%zu:%s|t%.17g|i%d|r%.17g|v%.17g|a%.17g|b%.17g" (plus
+ * "|d%.17g" with the separation), written without printf (numfmt.h: the
+ * same bytes).  Returns the length written, or -1 on overflow. */
 static int params_key(char *buf, size_t n, const char *kind, const pendular_ncase *nc,
                       const pendular_options *o, int with_separation)
 {
-    int k = snprintf(buf, n, "%s%d|s%d|m%zu:%s|u%zu:%s|t%.17g|i%d|r%.17g|v%.17g|a%.17g|b%.17g",
-                     kind, PD_CANON_VERSION, PENDULAR_SOLVER_VERSION, strlen(o->model), o->model,
-                     strlen(o->rupture), o->rupture, o->tolerance, o->increments,
-                     nc->radius_ratio, nc->volume, nc->contact_angle_a, nc->contact_angle_b);
-    if (k < 0 || (size_t)k >= n) return -1;
+    pd_sbuf b = {buf, 0, n, 0};
+    buf[0] = '\0';
+    pd_sb_str(&b, kind);
+    pd_sb_int(&b, PD_CANON_VERSION);
+    pd_sb_str(&b, "|s");
+    pd_sb_int(&b, PENDULAR_SOLVER_VERSION);
+    size_t ml = strlen(o->model), rl = strlen(o->rupture);
+    pd_sb_str(&b, "|m");
+    pd_sb_int(&b, (long long)ml);
+    pd_sb_str(&b, ":");
+    pd_sb_mem(&b, o->model, ml);
+    pd_sb_str(&b, "|u");
+    pd_sb_int(&b, (long long)rl);
+    pd_sb_str(&b, ":");
+    pd_sb_mem(&b, o->rupture, rl);
+    pd_sb_str(&b, "|t");
+    pd_sb_g17(&b, o->tolerance);
+    pd_sb_str(&b, "|i");
+    pd_sb_int(&b, o->increments);
+    pd_sb_str(&b, "|r");
+    pd_sb_g17(&b, nc->radius_ratio);
+    pd_sb_str(&b, "|v");
+    pd_sb_g17(&b, nc->volume);
+    pd_sb_str(&b, "|a");
+    pd_sb_g17(&b, nc->contact_angle_a);
+    pd_sb_str(&b, "|b");
+    pd_sb_g17(&b, nc->contact_angle_b);
     if (with_separation) {
-        int j = snprintf(buf + k, n - (size_t)k, "|d%.17g", nc->separation);
-        if (j < 0 || (size_t)(k + j) >= n) return -1;
-        k += j;
+        pd_sb_str(&b, "|d");
+        pd_sb_g17(&b, nc->separation);
     }
-    return k;
+    return b.failed ? -1 : (int)b.len;
 }
 
 /* pd_force_key: see canon.h. */

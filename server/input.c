@@ -3,7 +3,11 @@
  * fields of each endpoint; anything else is rejected by name, which catches
  * typos ("radius_A", "volumne") before they silently fall back to defaults.
  */
+#include <errno.h>
+#include <math.h>
+#include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -52,14 +56,34 @@ int pd_content_type_is_json(const char *ct)
     return *ct == '\0' || *ct == ';';
 }
 
-/* check_fields: every key of obj is a field of this endpoint, of its type.
- * Returns 0, or -1 with the error reply in *err. */
-static int check_fields(json_t *obj, int endpoint, pd_reply *err)
+/* The values given for the fields of one request: bit i of present says
+ * fields[i] was given; num holds every number (an integer as a double, as
+ * json_number_value gives it), ival an integer field's value, str a string
+ * field's value (borrowed from the jansson tree or from pd_input.text). */
+enum { NFIELDS = sizeof fields / sizeof fields[0] };
+typedef struct {
+    unsigned present;
+    double num[NFIELDS];
+    long long ival[NFIELDS];
+    const char *str[NFIELDS];
+} fvals;
+
+enum {
+    I_RADIUS_A, I_RADIUS_B, I_SEPARATION, I_VOLUME, I_ANGLE, I_ANGLE_A, I_ANGLE_B, I_TENSION,
+    I_MODEL, I_RUPTURE, I_TOLERANCE, I_INCREMENTS, I_SEP_MIN, I_SEP_MAX, I_POINTS, I_SPACING
+};
+
+#define HAS(fv, i) (((fv)->present >> (i)) & 1u)
+
+/* check_fields: every key of obj is a field of this endpoint, of its type;
+ * their values go to *fv.  Returns 0, or -1 with the error reply in *err. */
+static int check_fields(json_t *obj, int endpoint, fvals *fv, pd_reply *err)
 {
     const char *key;
     json_t *v;
+    fv->present = 0;
     json_object_foreach(obj, key, v) {
-        size_t i, n = sizeof fields / sizeof fields[0];
+        size_t i, n = NFIELDS;
         for (i = 0; i < n; i++)
             if ((fields[i].endpoints & endpoint) && strcmp(fields[i].name, key) == 0) break;
         if (i == n) {
@@ -74,28 +98,188 @@ static int check_fields(json_t *obj, int endpoint, pd_reply *err)
                            type_name[fields[i].type]);
             return -1;
         }
+        fv->present |= 1u << i;
+        if (fields[i].type == F_STRING) fv->str[i] = json_string_value(v);
+        else fv->num[i] = json_number_value(v);
+        if (fields[i].type == F_INTEGER) fv->ival[i] = (long long)json_integer_value(v);
     }
     return 0;
 }
 
-/* need_number: *out = obj[name]; a missing field is an error. */
-static int need_number(json_t *obj, const char *name, double *out, pd_reply *err)
+/* FAST PATH.  Almost every request is a flat object of known keys with
+ * plain numbers and short plain strings; jansson spends ~29k instructions
+ * building, hashing and freeing a tree for it (callgrind), more than the
+ * whole HTTP exchange of /health.  fast_parse accepts only that subset
+ * (ASCII [a-z_] keys, each a field of this endpoint given once, numbers in
+ * strict JSON grammar, strings of printable ASCII without escapes, JSON
+ * whitespace) and reads the numbers exactly as jansson does (integers with
+ * strtoll, reals correctly rounded as by strtod); anything else, valid or
+ * not, returns 0 and goes through jansson and the checks above, so every
+ * error reply is the one jansson's path gives. */
+
+/* is_ws: JSON whitespace. */
+static int is_ws(char c)
 {
-    json_t *v = json_object_get(obj, name);
-    if (!v) {
-        pd_reply_error(err, 400, PD_E_MISSING_FIELD, name, "missing field \"%s\"", name);
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+static const double exact_pow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/* fast_number: scan a JSON number at *pp (strict grammar), set *is_int (no
+ * fraction, no exponent), *d its value and, for an integer, *iv.  Returns 1,
+ * or 0 for anything jansson would reject or that we leave to it. */
+static int fast_number(const char **pp, const char *end, int *is_int, double *d, long long *iv)
+{
+    const char *p = *pp, *t0 = p;
+    uint64_t m = 0;
+    int sig = 0, dexp = 0, neg = 0;
+    if (p < end && *p == '-') neg = 1, p++;
+    if (p == end) return 0;
+    if (*p == '0') {
+        p++;
+        if (p < end && *p >= '0' && *p <= '9') return 0; /* leading zero */
+    } else if (*p >= '1' && *p <= '9') {
+        for (; p < end && *p >= '0' && *p <= '9'; p++)
+            if (sig < 19) m = m * 10 + (uint64_t)(*p - '0'), sig++;
+            else dexp++, sig++;
+    } else {
+        return 0;
+    }
+    *is_int = 1;
+    if (p < end && *p == '.') {
+        *is_int = 0;
+        p++;
+        if (p == end || *p < '0' || *p > '9') return 0;
+        for (; p < end && *p >= '0' && *p <= '9'; p++) {
+            if (m == 0 && *p == '0') {
+                dexp--; /* leading zeros of the fraction */
+                continue;
+            }
+            if (sig < 19) m = m * 10 + (uint64_t)(*p - '0'), sig++, dexp--;
+            else sig++;
+        }
+    }
+    if (p < end && (*p == 'e' || *p == 'E')) {
+        *is_int = 0;
+        p++;
+        int eneg = 0, e = 0;
+        if (p < end && (*p == '+' || *p == '-')) eneg = *p == '-', p++;
+        if (p == end || *p < '0' || *p > '9') return 0;
+        for (; p < end && *p >= '0' && *p <= '9'; p++)
+            if (e < 100000) e = e * 10 + (*p - '0');
+        dexp += eneg ? -e : e;
+    }
+    char buf[48];
+    size_t len = (size_t)(p - t0);
+    if (len >= sizeof buf) return 0;
+    memcpy(buf, t0, len);
+    buf[len] = '\0';
+    *pp = p;
+    if (*is_int) {
+        errno = 0;
+        *iv = strtoll(buf, NULL, 10);
+        if (errno == ERANGE) return 0; /* jansson: "too big integer" */
+        *d = (double)*iv;
+        return 1;
+    }
+    /* Clinger's fast path: m < 10^15 < 2^53 and 10^|dexp| <= 10^22 are exact
+     * doubles, so one IEEE operation gives the correctly rounded value. */
+    if (sig <= 15 && dexp >= -22 && dexp <= 22) {
+        double v = dexp < 0 ? (double)m / exact_pow10[-dexp] : (double)m * exact_pow10[dexp];
+        *d = neg ? -v : v;
+        return 1;
+    }
+    errno = 0;
+    *d = strtod(buf, NULL);
+    if (errno == ERANGE && (*d == HUGE_VAL || *d == -HUGE_VAL)) return 0; /* overflow */
+    return 1;
+}
+
+/* fast_parse: see FAST PATH above.  Returns 1 with *fv filled (strings
+ * copied into in->text), or 0. */
+static int fast_parse(const char *s, size_t n, int endpoint, fvals *fv, pd_input *in)
+{
+    const char *p = s, *end = s + n;
+    int ntext = 0;
+    fv->present = 0;
+    if (!s) return 0;
+    while (p < end && is_ws(*p)) p++;
+    if (p == end || *p != '{') return 0;
+    p++;
+    while (p < end && is_ws(*p)) p++;
+    if (p < end && *p == '}') {
+        p++;
+    } else {
+        for (;;) {
+            if (p == end || *p != '"') return 0;
+            const char *k = ++p;
+            while (p < end && ((*p >= 'a' && *p <= 'z') || *p == '_')) p++;
+            if (p == end || *p != '"') return 0;
+            size_t kl = (size_t)(p - k), i;
+            p++;
+            for (i = 0; i < NFIELDS; i++)
+                if ((fields[i].endpoints & endpoint) && strlen(fields[i].name) == kl &&
+                    memcmp(fields[i].name, k, kl) == 0)
+                    break;
+            if (i == NFIELDS || HAS(fv, i)) return 0;
+            while (p < end && is_ws(*p)) p++;
+            if (p == end || *p != ':') return 0;
+            p++;
+            while (p < end && is_ws(*p)) p++;
+            if (p == end) return 0;
+            if (fields[i].type == F_STRING) {
+                if (*p != '"') return 0;
+                const char *v = ++p;
+                while (p < end && *p != '"' && *p != '\\' && (unsigned char)*p >= 0x20 &&
+                       (unsigned char)*p < 0x7f)
+                    p++;
+                if (p == end || *p != '"') return 0;
+                size_t vl = (size_t)(p - v);
+                p++;
+                if (ntext >= PD_INPUT_TEXTS || vl >= sizeof in->text[0]) return 0;
+                memcpy(in->text[ntext], v, vl);
+                in->text[ntext][vl] = '\0';
+                fv->str[i] = in->text[ntext++];
+            } else {
+                int is_int;
+                if (!fast_number(&p, end, &is_int, &fv->num[i], &fv->ival[i])) return 0;
+                if (fields[i].type == F_INTEGER && !is_int) return 0;
+            }
+            fv->present |= 1u << i;
+            while (p < end && is_ws(*p)) p++;
+            if (p == end) return 0;
+            if (*p == ',') {
+                p++;
+                while (p < end && is_ws(*p)) p++;
+                continue;
+            }
+            if (*p != '}') return 0;
+            p++;
+            break;
+        }
+    }
+    while (p < end && is_ws(*p)) p++;
+    return p == end;
+}
+
+/* need_number: *out = the value of field i; a missing field is an error. */
+static int need_number(const fvals *fv, int i, double *out, pd_reply *err)
+{
+    if (!HAS(fv, i)) {
+        pd_reply_error(err, 400, PD_E_MISSING_FIELD, fields[i].name, "missing field \"%s\"",
+                       fields[i].name);
         return -1;
     }
-    *out = json_number_value(v);
+    *out = fv->num[i];
     return 0;
 }
 
 /* read_angles: contact_angle, or both contact_angle_a and contact_angle_b. */
-static int read_angles(json_t *obj, pendular_case *c, pd_reply *err)
+static int read_angles(const fvals *fv, pendular_case *c, pd_reply *err)
 {
-    json_t *both = json_object_get(obj, "contact_angle");
-    json_t *a = json_object_get(obj, "contact_angle_a");
-    json_t *b = json_object_get(obj, "contact_angle_b");
+    int both = HAS(fv, I_ANGLE), a = HAS(fv, I_ANGLE_A), b = HAS(fv, I_ANGLE_B);
     if (both && (a || b)) {
         pd_reply_error(err, 400, PD_E_INVALID_INPUT, "contact_angle",
                        "give either contact_angle or contact_angle_a and contact_angle_b, "
@@ -103,7 +287,7 @@ static int read_angles(json_t *obj, pendular_case *c, pd_reply *err)
         return -1;
     }
     if (both) {
-        c->contact_angle_a = c->contact_angle_b = json_number_value(both);
+        c->contact_angle_a = c->contact_angle_b = fv->num[I_ANGLE];
         return 0;
     }
     if (!a && !b) {
@@ -112,19 +296,18 @@ static int read_angles(json_t *obj, pendular_case *c, pd_reply *err)
                        "contact_angle_b)");
         return -1;
     }
-    if (need_number(obj, "contact_angle_a", &c->contact_angle_a, err)) return -1;
-    return need_number(obj, "contact_angle_b", &c->contact_angle_b, err);
+    if (need_number(fv, I_ANGLE_A, &c->contact_angle_a, err)) return -1;
+    return need_number(fv, I_ANGLE_B, &c->contact_angle_b, err);
 }
 
 /* read_options: model, rupture, tolerance, increments. */
-static int read_options(json_t *obj, pendular_options *o, pd_reply *err)
+static int read_options(const fvals *fv, pendular_options *o, pd_reply *err)
 {
-    json_t *v;
     *o = pendular_options_default();
     o->model = "toroidal";
     o->rupture = "lian";
-    if ((v = json_object_get(obj, "model"))) {
-        o->model = json_string_value(v);
+    if (HAS(fv, I_MODEL)) {
+        o->model = fv->str[I_MODEL];
         if (!pendular_model_known(o->model)) {
             char list[256] = "";
             size_t len = 0;
@@ -139,17 +322,17 @@ static int read_options(json_t *obj, pendular_options *o, pd_reply *err)
             return -1;
         }
     }
-    if ((v = json_object_get(obj, "rupture"))) o->rupture = json_string_value(v);
-    if ((v = json_object_get(obj, "tolerance"))) {
-        o->tolerance = json_number_value(v);
+    if (HAS(fv, I_RUPTURE)) o->rupture = fv->str[I_RUPTURE];
+    if (HAS(fv, I_TOLERANCE)) {
+        o->tolerance = fv->num[I_TOLERANCE];
         if (!(o->tolerance > 0.0 && o->tolerance < 1.0)) {
             pd_reply_error(err, 400, PD_E_INVALID_INPUT, "tolerance",
                            "tolerance must be in (0, 1)");
             return -1;
         }
     }
-    if ((v = json_object_get(obj, "increments"))) {
-        json_int_t n = json_integer_value(v);
+    if (HAS(fv, I_INCREMENTS)) {
+        long long n = fv->ival[I_INCREMENTS];
         if (n < 1 || n > PD_MAX_INCREMENTS) {
             pd_reply_error(err, 400, PD_E_INVALID_INPUT, "increments",
                            "increments must be an integer from 1 to %d", PD_MAX_INCREMENTS);
@@ -161,31 +344,30 @@ static int read_options(json_t *obj, pendular_options *o, pd_reply *err)
 }
 
 /* read_curve: separation_min/max, points, spacing (curve only). */
-static int read_curve(json_t *obj, pd_input *in, pd_reply *err)
+static int read_curve(const fvals *fv, pd_input *in, pd_reply *err)
 {
-    json_t *v;
     in->sep_min = 0.0;
     in->sep_max = -1.0;
     in->points = 101;
     in->spacing = PENDULAR_LINEAR;
-    if ((v = json_object_get(obj, "separation_min"))) {
-        in->sep_min = json_number_value(v);
+    if (HAS(fv, I_SEP_MIN)) {
+        in->sep_min = fv->num[I_SEP_MIN];
         if (!(in->sep_min >= 0.0)) {
             pd_reply_error(err, 400, PD_E_INVALID_INPUT, "separation_min",
                            "separation_min must be >= 0 m");
             return -1;
         }
     }
-    if ((v = json_object_get(obj, "separation_max"))) {
-        in->sep_max = json_number_value(v);
+    if (HAS(fv, I_SEP_MAX)) {
+        in->sep_max = fv->num[I_SEP_MAX];
         if (!(in->sep_max > in->sep_min)) {
             pd_reply_error(err, 400, PD_E_INVALID_INPUT, "separation_max",
                            "separation_max must be greater than separation_min");
             return -1;
         }
     }
-    if ((v = json_object_get(obj, "points"))) {
-        json_int_t n = json_integer_value(v);
+    if (HAS(fv, I_POINTS)) {
+        long long n = fv->ival[I_POINTS];
         if (n < 2 || n > PD_MAX_POINTS) {
             pd_reply_error(err, 400, PD_E_INVALID_INPUT, "points",
                            "points must be an integer from 2 to %d", PD_MAX_POINTS);
@@ -193,11 +375,11 @@ static int read_curve(json_t *obj, pd_input *in, pd_reply *err)
         }
         in->points = (size_t)n;
     }
-    if ((v = json_object_get(obj, "spacing"))) {
-        const char *s = json_string_value(v);
-        if (strcmp(s, "linear") == 0) {
+    if (HAS(fv, I_SPACING)) {
+        const char *sp = fv->str[I_SPACING];
+        if (strcmp(sp, "linear") == 0) {
             in->spacing = PENDULAR_LINEAR;
-        } else if (strcmp(s, "log") == 0) {
+        } else if (strcmp(sp, "log") == 0) {
             in->spacing = PENDULAR_LOG;
         } else {
             pd_reply_error(err, 400, PD_E_INVALID_INPUT, "spacing",
@@ -212,6 +394,8 @@ static int read_curve(json_t *obj, pd_input *in, pd_reply *err)
 int pd_parse_input(const pd_request *req, pd_endpoint_kind kind, pd_input *in, pd_reply *err)
 {
     json_error_t jerr;
+    fvals fv;
+    int endpoint = kind == PD_CURVE ? FOR_CURVE : FOR_FORCE;
     memset(in, 0, sizeof *in);
     if (!pd_content_type_is_json(req->content_type)) {
         pd_reply_error(err, 415, PD_E_MEDIA_TYPE, NULL,
@@ -219,31 +403,35 @@ int pd_parse_input(const pd_request *req, pd_endpoint_kind kind, pd_input *in, p
                        req->content_type ? req->content_type : "none");
         return -1;
     }
-    json_t *root = json_loadb(req->body ? req->body : "", req->body_len,
-                              JSON_REJECT_DUPLICATES, &jerr);
-    if (!root) {
-        pd_reply_error(err, 400, PD_E_INVALID_JSON, NULL, "malformed JSON at line %d column %d: %s",
-                       jerr.line, jerr.column, jerr.text);
-        return -1;
+    if (!fast_parse(req->body, req->body_len, endpoint, &fv, in)) {
+        json_t *root = json_loadb(req->body ? req->body : "", req->body_len,
+                                  JSON_REJECT_DUPLICATES, &jerr);
+        if (!root) {
+            pd_reply_error(err, 400, PD_E_INVALID_JSON, NULL,
+                           "malformed JSON at line %d column %d: %s", jerr.line, jerr.column,
+                           jerr.text);
+            return -1;
+        }
+        in->root = root; /* the strings of fv point into it */
+        if (!json_is_object(root)) {
+            pd_reply_error(err, 400, PD_E_INVALID_JSON, NULL, "the body must be a JSON object");
+            goto err;
+        }
+        if (check_fields(root, endpoint, &fv, err)) goto err;
     }
-    if (!json_is_object(root)) {
-        pd_reply_error(err, 400, PD_E_INVALID_JSON, NULL, "the body must be a JSON object");
-        goto err;
-    }
-    if (check_fields(root, kind == PD_CURVE ? FOR_CURVE : FOR_FORCE, err)) goto err;
     pendular_case *c = &in->c;
-    if (need_number(root, "radius_a", &c->radius_a, err)) goto err;
-    if (need_number(root, "radius_b", &c->radius_b, err)) goto err;
-    if (kind == PD_FORCE && need_number(root, "separation", &c->separation, err)) goto err;
-    if (need_number(root, "volume", &c->volume, err)) goto err;
-    if (read_angles(root, c, err)) goto err;
-    if (need_number(root, "surface_tension", &c->surface_tension, err)) goto err;
-    if (read_options(root, &in->o, err)) goto err;
-    if (kind == PD_CURVE && read_curve(root, in, err)) goto err;
-    in->root = root;
+    if (need_number(&fv, I_RADIUS_A, &c->radius_a, err)) goto err;
+    if (need_number(&fv, I_RADIUS_B, &c->radius_b, err)) goto err;
+    if (kind == PD_FORCE && need_number(&fv, I_SEPARATION, &c->separation, err)) goto err;
+    if (need_number(&fv, I_VOLUME, &c->volume, err)) goto err;
+    if (read_angles(&fv, c, err)) goto err;
+    if (need_number(&fv, I_TENSION, &c->surface_tension, err)) goto err;
+    if (read_options(&fv, &in->o, err)) goto err;
+    if (kind == PD_CURVE && read_curve(&fv, in, err)) goto err;
     return 0;
 err:
-    json_decref(root);
+    json_decref(in->root);
+    in->root = NULL;
     return -1;
 }
 

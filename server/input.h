@@ -20,8 +20,12 @@ typedef enum { PD_FORCE = 0, PD_CURVE = 1 } pd_endpoint_kind;
 #define PD_MAX_POINTS 10001
 #define PD_MAX_INCREMENTS 1000
 
+#define PD_INPUT_TEXTS 3 /* string fields of one request: model, rupture, spacing */
+
 typedef struct {
-    json_t *root;       /* the parsed body (owned; option strings point in it) */
+    json_t *root;       /* the parsed body when jansson parsed it (owned; option
+                         * strings point in it), or NULL */
+    char text[PD_INPUT_TEXTS][48]; /* string values read by the fast path */
     pendular_case c;    /* separation is 0 for a curve */
     pendular_options o; /* model/rupture never NULL after parsing */
     /* curve only */
