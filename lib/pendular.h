@@ -23,7 +23,9 @@
  *
  * ERRORS.  Every function that can fail returns a pendular_status; 0 is
  * success.  Invalid input names the offending field.  No output is ever NaN or
- * Inf: on error the numeric outputs are zero and the status/message say why.
+ * Inf: on error the physical outputs are zero and the status/message say why
+ * (pendular_solve keeps the rupture distance, when it was computed, and the
+ * iteration count: the work done before the failure).
  * A solve that does not converge is an error, never a quiet result.
  *
  * THREADS.  The library has no global mutable state: every function is
@@ -239,7 +241,8 @@ pendular_status pendular_rupture_distance(const pendular_ncase *nc,
 /* pendular_solve: solve one normalised case.  warm, if not NULL, is an
  * earlier result of the SAME model for a nearby case, used as the start (a
  * warm start changes the iteration count, not the answer beyond the
- * tolerance).  *out is always fully written; on error its numbers are 0.
+ * tolerance).  *out is always fully written; on error its numbers are 0
+ * except rupture_distance (when it was computed) and iterations. 
  * Beyond the rupture distance: out->ruptured = 1, force 0, no solve. */
 pendular_status pendular_solve(const pendular_ncase *nc, const pendular_options *o,
                                const pendular_nresult *warm, pendular_nresult *out,

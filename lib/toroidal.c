@@ -27,15 +27,6 @@ static pendular_status toroidal_solve(const pendular_ncase *nc, const pendular_o
     double guess = warm ? warm->state[0] : 0.0;
     pendular_status st = torus_solve_volume(&s, nc->volume, tol, o->max_iterations, guess, &g,
                                             &iters, err);
-    if (st == PENDULAR_ENOBRIDGE && guess > 0.0) {
-        /* a warm start must not change the answer: below gaps of ~1e-150 the
-           pinched bridge's geometry underflows, and stepping down from a
-           warm guess ends at that pinch check ("no bridge") where the cold
-           start, coming from below, solves (found by fuzzing) */
-        int it2 = 0;
-        st = torus_solve_volume(&s, nc->volume, tol, o->max_iterations, 0.0, &g, &it2, err);
-        iters += it2;
-    }
     out->iterations = iters;
     if (st != PENDULAR_OK) return st;
     torus_force(&s, &g, out);

@@ -242,7 +242,9 @@ pendular_status torus_solve_volume(const torus_setup *s, double V, double tol, i
             if (s->rho1 > 0.0 && !pinch_checked) {
                 pinch_checked = 1;
                 n++;
-                if (torus_geometry(s, 0.0, g) != 0 || !(g->volume < V))
+                /* (a pinch whose geometry is not representable — it
+                   underflows below gaps of ~1e-150 — proves nothing: go on) */
+                if (torus_geometry(s, 0.0, g) == 0 && !(g->volume < V))
                     return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
                                          "the volume is below the smallest toroidal bridge at this "
                                          "separation (beyond the model's existence limit)");
