@@ -28,8 +28,8 @@
 
 typedef struct {
     uint64_t hash;
-    char *key;
-    void *blob;
+    char *key;  /* one allocation: the key, its NUL, then the value */
+    void *blob; /* points into key's allocation */
     size_t len;
 } entry;
 
@@ -173,6 +173,9 @@ static sqlite3 *open_conn(const char *path, int create, int busy_ms)
     static const char setup[] =
         "PRAGMA journal_mode=WAL;"
         "PRAGMA synchronous=NORMAL;"
+        /* A 16 MiB page cache: with the default 2 MiB the writer re-reads
+         * B-tree pages once the file outgrows it. */
+        "PRAGMA cache_size=-16384;"
         "CREATE TABLE IF NOT EXISTS cache(key TEXT PRIMARY KEY, value BLOB NOT NULL) "
         "WITHOUT ROWID;";
     /* Readers only touch the schema, which fails early on a corrupt file. */
@@ -255,7 +258,6 @@ static void *writer_main(void *arg)
         for (size_t i = from; i != to; i++) {
             entry *e = &c->queue[i % QUEUE_CAP];
             free(e->key);
-            free(e->blob);
             e->key = NULL;
             e->blob = NULL;
         }
@@ -324,7 +326,6 @@ void pd_cache_close(pd_cache *c)
     }
     for (size_t i = c->head; i != c->tail; i++) { /* only if the writer never ran */
         free(c->queue[i % QUEUE_CAP].key);
-        free(c->queue[i % QUEUE_CAP].blob);
     }
     for (int i = 0; c->readers && i < c->nreaders; i++) {
         sqlite3_finalize(c->readers[i].sel);
@@ -417,8 +418,11 @@ int pd_cache_get(pd_cache *c, const char *key, void **blob, size_t *len)
 /* pd_cache_put: see cache.h. */
 void pd_cache_put(pd_cache *c, const char *key, const void *blob, size_t len)
 {
-    entry e = {fnv1a(key), strdup(key), malloc(len ? len : 1), len};
-    if (!e.key || !e.blob) goto drop;
+    size_t kl = strlen(key);
+    entry e = {fnv1a(key), malloc(kl + 1 + len), NULL, len};
+    if (!e.key) goto drop;
+    memcpy(e.key, key, kl + 1);
+    e.blob = e.key + kl + 1;
     memcpy(e.blob, blob, len);
     pthread_mutex_lock(&c->qmu);
     if (c->tail - c->head >= QUEUE_CAP || c->stop) {
@@ -436,7 +440,6 @@ void pd_cache_put(pd_cache *c, const char *key, const void *blob, size_t len)
 drop:
     atomic_fetch_add(&c->dropped, 1);
     free(e.key);
-    free(e.blob);
 }
 
 /* pd_cache_flush: see cache.h. */

@@ -130,6 +130,10 @@ awk -v m="$RPS_force_miss" -v h="$RPS_health" -v cm="$CPU_force_miss" -v ch="$CP
     printf "ratio /force-miss / /health = %.3f (target >= 0.8)\n", m / h
     printf "daemon CPU per request, health / miss = %.3f (the same ratio free of client limits)\n", ch / cm
     printf "p99: /health %.3f ms, /force-miss %.3f ms (target <= 5 ms)\n", ph, pm }'
-misses=$(curl -s "$URL/metrics" | awk '/^pendulard_cache_misses_total/ {print $2}')
-echo "cache misses counted by the daemon: $misses (every /force-miss request must be one)"
+curl -s "$URL/metrics" >"$TMP/metrics"
+misses=$(awk '/^pendulard_cache_misses_total/ {print $2}' "$TMP/metrics")
+stored=$(awk '/^pendulard_cache_stored_total/ {print $2}' "$TMP/metrics")
+dropped=$(awk '/^pendulard_cache_dropped_total/ {print $2}' "$TMP/metrics")
+echo "cache misses counted by the daemon: $misses (every /force-miss request must be one);" \
+     "stored $stored, dropped $dropped (the writer must keep up: dropped 0)"
 echo "load average at the end $(cut -d' ' -f1-3 /proc/loadavg)"
