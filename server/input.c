@@ -201,10 +201,10 @@ static int fast_number(const char **pp, const char *end, int *is_int, double *d,
  * copied into in->text), or 0. */
 static int fast_parse(const char *s, size_t n, int endpoint, fvals *fv, pd_input *in)
 {
+    fv->present = 0;
+    if (!s) return 0; /* (before s + n: no offset may be applied to NULL) */
     const char *p = s, *end = s + n;
     int ntext = 0;
-    fv->present = 0;
-    if (!s) return 0;
     while (p < end && is_ws(*p)) p++;
     if (p == end || *p != '{') return 0;
     p++;
