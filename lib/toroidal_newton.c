@@ -215,14 +215,23 @@ static int on_branch(const torus_setup *s, const double X[5])
            nmB > 0.0;
 }
 
-/* setup_at: the torus_setup of nc with the angles scaled by frac in [0, 1]
- * and the gap moved from d0 (at frac 0) to nc's gap (at frac 1). */
-static void setup_at(const pendular_ncase *nc, double frac, double d0, torus_setup *s)
+/* setup_at: the torus_setup of nc at path parameter tau in [0, 1].  With
+ * d0 == nc's gap the angles go from 0 to nc's as tau; otherwise (a start at
+ * a smaller gap d0, see newton_solve) the angles go to nc's over the first
+ * half at gap d0, then the gap goes from d0 to nc's at the final angles —
+ * a path on which a bridge exists throughout, since the existence limit
+ * grows with the angles. */
+static void setup_at(const pendular_ncase *nc, double tau, double d0, torus_setup *s)
 {
     pendular_ncase c = *nc;
-    c.contact_angle_a *= frac;
-    c.contact_angle_b *= frac;
-    c.separation = frac == 1.0 ? nc->separation : d0 + frac * (nc->separation - d0);
+    double fa = tau, fd = 1.0;
+    if (d0 != nc->separation) {
+        fa = fmin(1.0, 2.0 * tau);
+        fd = fmax(0.0, 2.0 * tau - 1.0);
+    }
+    c.contact_angle_a *= fa;
+    c.contact_angle_b *= fa;
+    c.separation = tau == 1.0 ? nc->separation : d0 + fd * (nc->separation - d0);
     torus_setup_init(s, &c);
 }
 
@@ -256,7 +265,7 @@ static pendular_status newton_solve(const pendular_ncase *nc, const pendular_opt
         if (st == PENDULAR_ENOBRIDGE && (nc->contact_angle_a > 0.0 || nc->contact_angle_b > 0.0)) {
             /* beyond the perfectly wettable bridge's existence limit (which is
                shorter than that of wetting angles > 0): start at 0.9 of that
-               limit and continue in the gap along with the angles */
+               limit, step the angles there, then the gap (setup_at) */
             pendular_ncase c0 = *nc;
             c0.contact_angle_a = c0.contact_angle_b = 0.0;
             if (pendular_model_toroidal.limit(&c0, o, tol, &d0, err) != PENDULAR_OK) return st;
@@ -292,9 +301,9 @@ static pendular_status newton_solve(const pendular_ncase *nc, const pendular_opt
                     h *= 0.5;
                     continue;
                 }
-                /* is it the method, or does no bridge exist at these angles? */
+                /* is it the method, or does no bridge exist at the target? */
                 int it1 = 0;
-                if (torus_solve_volume(&sk, nc->volume, tol, maxit, 0.0, &g, &it1, err) ==
+                if (torus_solve_volume(&s, nc->volume, tol, maxit, 0.0, &g, &it1, err) ==
                     PENDULAR_ENOBRIDGE)
                     return PENDULAR_ENOBRIDGE;
                 if (ok)
