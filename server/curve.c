@@ -23,44 +23,9 @@
 #include "errors.h"
 #include "input.h"
 #include "metrics.h"
+#include "strbuf.h"
 
 #define PD_PI 3.14159265358979323846
-
-typedef struct {
-    char *buf;
-    size_t len, cap;
-    int failed;
-} obuf;
-
-/* out_put: printf-append to b; sets b->failed on no memory. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-static void out_put(obuf *b, const char *fmt, ...)
-{
-    for (int tries = 0; tries < 2 && !b->failed; tries++) {
-        va_list ap;
-        va_start(ap, fmt);
-        int k = vsnprintf(b->buf + b->len, b->cap - b->len, fmt, ap);
-        va_end(ap);
-        if (k < 0) {
-            b->failed = 1;
-            return;
-        }
-        if ((size_t)k < b->cap - b->len) {
-            b->len += (size_t)k;
-            return;
-        }
-        size_t cap = (b->cap + (size_t)k) * 2;
-        char *nb = realloc(b->buf, cap);
-        if (!nb) {
-            b->failed = 1;
-            return;
-        }
-        b->buf = nb;
-        b->cap = cap;
-    }
-}
 
 /* wants_csv: 1 if the Accept header asks for text/csv. */
 static int wants_csv(const char *accept)
@@ -123,21 +88,21 @@ static int compute(const pd_context *ctx, const pd_input *in, const pendular_nca
 }
 
 /* write_csv: the points as CSV with a header row. */
-static void write_csv(obuf *b, const pendular_npoint *pts, size_t n, double rmax, double fscale)
+static void write_csv(pd_strbuf *b, const pendular_npoint *pts, size_t n, double rmax, double fscale)
 {
-    out_put(b, "separation,force,force_normalised,ruptured,status\n");
+    pd_strbuf_printf(b, "separation,force,force_normalised,ruptured,status\n");
     for (size_t i = 0; i < n; i++) {
         const pendular_npoint *p = &pts[i];
         if (p->status == PENDULAR_OK)
-            out_put(b, "%.17g,%.17g,%.17g,%s,%s\n", p->separation * rmax, p->force * fscale,
+            pd_strbuf_printf(b, "%.17g,%.17g,%.17g,%s,%s\n", p->separation * rmax, p->force * fscale,
                     p->force, p->ruptured ? "true" : "false", point_status(p));
         else
-            out_put(b, "%.17g,,,false,%s\n", p->separation * rmax, point_status(p));
+            pd_strbuf_printf(b, "%.17g,,,false,%s\n", p->separation * rmax, point_status(p));
     }
 }
 
 /* out_str: append s as a JSON string (quoted, escaped). */
-static void out_str(obuf *b, const char *s)
+static void out_str(pd_strbuf *b, const char *s)
 {
     json_t *j = json_string(s);
     char *t = j ? json_dumps(j, JSON_ENCODE_ANY) : NULL;
@@ -146,7 +111,7 @@ static void out_str(obuf *b, const char *s)
         b->failed = 1;
         return;
     }
-    out_put(b, "%s", t);
+    pd_strbuf_printf(b, "%s", t);
     free(t);
 }
 
@@ -163,30 +128,30 @@ static void sanitise(pendular_npoint *pts, size_t n, double *d_rup)
 }
 
 /* write_json: the 200 JSON body. */
-static void write_json(obuf *b, const pd_input *in, const pendular_ncase *nc, int swapped,
+static void write_json(pd_strbuf *b, const pd_input *in, const pendular_ncase *nc, int swapped,
                        const pendular_npoint *pts, double d_rup, double rmax, double fscale,
                        int cached)
 {
-    out_put(b, "{\"points\":[");
+    pd_strbuf_printf(b, "{\"points\":[");
     for (size_t i = 0; i < in->points; i++) {
         const pendular_npoint *p = &pts[i];
         if (p->status == PENDULAR_OK)
-            out_put(b,
+            pd_strbuf_printf(b,
                     "%s{\"separation\":%.17g,\"force\":%.17g,\"force_normalised\":%.17g,"
                     "\"ruptured\":%s,\"status\":\"%s\"}",
                     i ? "," : "", p->separation * rmax, p->force * fscale, p->force,
                     p->ruptured ? "true" : "false", point_status(p));
         else
-            out_put(b,
+            pd_strbuf_printf(b,
                     "%s{\"separation\":%.17g,\"force\":null,\"force_normalised\":null,"
                     "\"ruptured\":false,\"status\":\"%s\"}",
                     i ? "," : "", p->separation * rmax, point_status(p));
     }
-    out_put(b, "],\"rupture_distance\":%.17g,\"rupture_criterion\":", d_rup * rmax);
+    pd_strbuf_printf(b, "],\"rupture_distance\":%.17g,\"rupture_criterion\":", d_rup * rmax);
     out_str(b, in->o.rupture);
-    out_put(b, ",\"model\":");
+    pd_strbuf_printf(b, ",\"model\":");
     out_str(b, in->o.model);
-    out_put(b,
+    pd_strbuf_printf(b,
             ",\"normalised\":{\"radius_ratio\":%.17g,\"volume\":%.17g,\"contact_angle_a\":%.17g,"
             "\"contact_angle_b\":%.17g,\"swapped\":%s,\"rupture_distance\":%.17g},"
             "\"cached\":%s}",
@@ -203,7 +168,7 @@ void pd_handle_curve(const pd_context *ctx, const pd_request *req, pd_reply *out
     pendular_npoint *pts = NULL;
     int swapped = 0, cached = 0;
     double d_rup = 0.0;
-    obuf b = {NULL, 0, 0, 0};
+    pd_strbuf b = {NULL, 0, 0, 0};
     if (pd_parse_input(req, PD_CURVE, &in, out)) return;
     if (pd_input_normalise(&in, &nc, &swapped, out)) goto done;
     double rmax = in.c.radius_a > in.c.radius_b ? in.c.radius_a : in.c.radius_b;

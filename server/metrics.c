@@ -10,6 +10,7 @@
 #include "cache.h"
 #include "errors.h"
 #include "metrics.h"
+#include "strbuf.h"
 #include "pendulard.h"
 
 static const char *const endpoint_names[PD_METRIC_ENDPOINTS] = {
@@ -53,65 +54,29 @@ void pd_metrics_solve(pd_metrics *m, uint64_t ns)
     atomic_fetch_add(&m->solve_ns_sum, ns);
 }
 
-typedef struct {
-    char *buf;
-    size_t len, cap;
-    int failed;
-} sbuf;
-
-/* put: printf-append to b (grows it; sets failed on no memory). */
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-static void put(sbuf *b, const char *fmt, ...)
-{
-    va_list ap;
-    for (int tries = 0; tries < 2 && !b->failed; tries++) {
-        va_start(ap, fmt);
-        int k = vsnprintf(b->buf + b->len, b->cap - b->len, fmt, ap);
-        va_end(ap);
-        if (k < 0) {
-            b->failed = 1;
-            return;
-        }
-        if ((size_t)k < b->cap - b->len) {
-            b->len += (size_t)k;
-            return;
-        }
-        size_t cap = (b->cap + (size_t)k) * 2;
-        char *nb = realloc(b->buf, cap);
-        if (!nb) {
-            b->failed = 1;
-            return;
-        }
-        b->buf = nb;
-        b->cap = cap;
-    }
-}
-
 /* pd_handle_metrics: GET /metrics. */
 void pd_handle_metrics(const pd_context *ctx, const pd_request *req, pd_reply *out)
 {
     (void)req;
     pd_metrics *m = ctx->metrics;
-    sbuf b = {malloc(4096), 0, 4096, 0};
+    pd_strbuf b = {malloc(4096), 0, 4096, 0};
     if (!b.buf) b.failed = 1;
-    put(&b, "# HELP pendulard_requests_total HTTP requests by endpoint and status.\n"
+    pd_strbuf_printf(&b, "# HELP pendulard_requests_total HTTP requests by endpoint and status.\n"
             "# TYPE pendulard_requests_total counter\n");
     for (int e = 0; e < PD_METRIC_ENDPOINTS; e++)
         for (int s = 0; s < PD_METRIC_STATUSES; s++) {
             uint64_t n = atomic_load(&m->requests[e][s]);
             if (!n) continue;
             if (s < PD_METRIC_STATUSES - 1)
-                put(&b, "pendulard_requests_total{endpoint=\"%s\",status=\"%u\"} %llu\n",
+                pd_strbuf_printf(&b, "pendulard_requests_total{endpoint=\"%s\",status=\"%u\"} %llu\n",
                     endpoint_names[e], status_codes[s], (unsigned long long)n);
             else
-                put(&b, "pendulard_requests_total{endpoint=\"%s\",status=\"other\"} %llu\n",
+                pd_strbuf_printf(&b, "pendulard_requests_total{endpoint=\"%s\",status=\"other\"} %llu\n",
                     endpoint_names[e], (unsigned long long)n);
         }
     pd_cache_stats cs = {0, 0, 0, 0, 0};
     if (ctx->cache) pd_cache_get_stats(ctx->cache, &cs);
-    put(&b,
+    pd_strbuf_printf(&b,
         "# HELP pendulard_cache_enabled 1 if the SQLite cache is in use.\n"
         "# TYPE pendulard_cache_enabled gauge\npendulard_cache_enabled %d\n"
         "# HELP pendulard_cache_hits_total Cache lookups that hit.\n"
@@ -127,19 +92,19 @@ void pd_handle_metrics(const pd_context *ctx, const pd_request *req, pd_reply *o
         ctx->cache != NULL, (unsigned long long)cs.hits, (unsigned long long)cs.misses,
         (unsigned long long)cs.stored, (unsigned long long)cs.dropped,
         (unsigned long long)cs.errors);
-    put(&b, "# HELP pendulard_solve_seconds Time of each solve or curve computation "
+    pd_strbuf_printf(&b, "# HELP pendulard_solve_seconds Time of each solve or curve computation "
             "(cache misses only).\n# TYPE pendulard_solve_seconds histogram\n");
     uint64_t cum = 0;
     for (int i = 0; i <= PD_SOLVE_BUCKETS; i++) {
         cum += atomic_load(&m->solve_bucket[i]);
         if (i < PD_SOLVE_BUCKETS)
-            put(&b, "pendulard_solve_seconds_bucket{le=\"%g\"} %llu\n", bucket_le[i],
+            pd_strbuf_printf(&b, "pendulard_solve_seconds_bucket{le=\"%g\"} %llu\n", bucket_le[i],
                 (unsigned long long)cum);
         else
-            put(&b, "pendulard_solve_seconds_bucket{le=\"+Inf\"} %llu\n",
+            pd_strbuf_printf(&b, "pendulard_solve_seconds_bucket{le=\"+Inf\"} %llu\n",
                 (unsigned long long)cum);
     }
-    put(&b, "pendulard_solve_seconds_sum %.9f\npendulard_solve_seconds_count %llu\n",
+    pd_strbuf_printf(&b, "pendulard_solve_seconds_sum %.9f\npendulard_solve_seconds_count %llu\n",
         (double)atomic_load(&m->solve_ns_sum) * 1e-9,
         (unsigned long long)atomic_load(&m->solve_count));
     if (b.failed) {
