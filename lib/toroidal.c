@@ -29,7 +29,7 @@ static pendular_status toroidal_solve(const pendular_ncase *nc, const pendular_o
                                             &iters, err);
     out->iterations = iters;
     if (st != PENDULAR_OK) return st;
-    torus_force(&s, &g, out);
+    torus_force(&g, out);
     out->residual = fabs(g.volume / nc->volume - 1.0);
     out->state[0] = g.rho;
     return PENDULAR_OK;

@@ -179,7 +179,8 @@ static int newton(const torus_setup *s, double V, double X[5], double tol, int m
     return norm <= tol ? 0 : -1;
 }
 
-/* geom_from_x: the torus_geom of a Newton solution Z, for torus_force. */
+/* geom_from_x: the torus_geom of a Newton solution Z (all but the cap
+ * heights and the volume, which torus_force and on_branch do not use). */
 static void geom_from_x(const torus_setup *s, const double Z[5], torus_geom *g)
 {
     double hA = Z[0], hB = Z[1], r = s->r;
@@ -199,7 +200,6 @@ static void geom_from_x(const torus_setup *s, const double Z[5], torus_geom *g)
     g->wA = g->eta - g->yA;
     g->wB = g->eta - g->yB;
     g->neck = Z[3];
-    torus_volume_from(s, g);
 }
 
 /* on_branch: 1 if X is the physical bridge: neck above the axis, contact
@@ -209,8 +209,8 @@ static int on_branch(const torus_setup *s, const double X[5])
 {
     torus_geom g;
     geom_from_x(s, X, &g);
-    double nmA = g.xA * (g.xi - g.xA) + g.yA * (g.eta - g.yA);
-    double nmB = (g.xB - s->L) * (g.xi - g.xB) + g.yB * (g.eta - g.yB);
+    double nmA = -g.xA * g.uA + g.yA * g.wA;         /* n_A . (Omega - P_A) */
+    double nmB = (g.xB - s->L) * -g.uB + g.yB * g.wB; /* n_B . (Omega - P_B), times r */
     return g.eta > g.rho && g.wA > 0.0 && g.wB > 0.0 && g.yA > 0.0 && g.yB > 0.0 && nmA > 0.0 &&
            nmB > 0.0;
 }
@@ -324,7 +324,7 @@ static pendular_status newton_solve(const pendular_ncase *nc, const pendular_opt
         } while (frac < 1.0);
     }
     geom_from_x(&s, X, &g);
-    torus_force(&s, &g, out);
+    torus_force(&g, out);
     out->iterations = iters;
     out->residual = res;
     memcpy(out->state, X, sizeof X);

@@ -153,7 +153,7 @@ int torus_geometry(const torus_setup *s, double delta, torus_geom *g)
  * cos(phi)/y (azimuthal) and -1/rho (meridian), so P = cos(phi)/y - 1/rho and
  * F* = 2 y cos(phi) - P y^2 = y cos(phi) + y^2/rho; at the gorge (phi = 0,
  * y = eta - rho) this is eq. 5, eta (eta - rho)/rho. */
-void torus_force(const torus_setup *s, const torus_geom *g, pendular_nresult *out)
+void torus_force(const torus_geom *g, pendular_nresult *out)
 {
     double rho = g->rho, y, cphi;
     if (g->uA > 0.0) { /* the circle's gorge lies inside sphere A: contact line A */
@@ -176,7 +176,6 @@ void torus_force(const torus_setup *s, const torus_geom *g, pendular_nresult *ou
     out->meridian_radius = rho;
     out->centre_x = g->xi;
     out->centre_y = g->eta;
-    (void)s;
 }
 
 /* volume_gap: ln V*(rho1 + e^t) - ln V, or +HUGE_VAL where no valid bridge

@@ -94,6 +94,6 @@ double torus_y2_integral(double n, double rho, double uA, double wA, double uB, 
  * cross-section, the nearer contact line, as 2 y cos(phi) - P y^2 with the
  * toroidal curvature of that section, P = cos(phi)/y - 1/rho: equal to the
  * gorge value when xi reaches the contact line, so F* is continuous. */
-void torus_force(const torus_setup *s, const torus_geom *g, pendular_nresult *out);
+void torus_force(const torus_geom *g, pendular_nresult *out);
 
 #endif
