@@ -73,17 +73,32 @@ void pd_reply_json(pd_reply *out, unsigned http, json_t *obj)
     out->body_len = strlen(s);
 }
 
+/* text_json: s as a JSON string (a new reference).  jansson accepts only
+ * valid UTF-8, and a message may quote the client's bytes (jansson's own
+ * parse errors do) or be cut mid-character at its buffer's end: then every
+ * non-ASCII byte becomes '?' (in buf, of size n) instead of the reply
+ * failing.  NULL only on no memory. */
+static json_t *text_json(const char *s, char *buf, size_t n)
+{
+    json_t *j = json_string(s);
+    if (j) return j;
+    snprintf(buf, n, "%s", s);
+    for (char *p = buf; *p; p++)
+        if ((unsigned char)*p >= 0x80) *p = '?';
+    return json_string(buf);
+}
+
 /* pd_reply_error: see errors.h. */
 void pd_reply_error(pd_reply *out, unsigned http, const char *code, const char *field,
                     const char *fmt, ...)
 {
-    char msg[512];
+    char msg[512], tmp[512];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    json_t *e = json_pack("{s:s, s:s}", "code", code, "message", msg);
-    if (e && field) json_object_set_new(e, "field", json_string(field));
+    json_t *e = json_pack("{s:s, s:o}", "code", code, "message", text_json(msg, tmp, sizeof tmp));
+    if (e && field) json_object_set_new(e, "field", text_json(field, tmp, sizeof tmp));
     pd_reply_json(out, http, e ? json_pack("{s:o}", "error", e) : NULL);
 }
 
