@@ -17,6 +17,10 @@
 #include <time.h>
 
 #include "cache.h"
+#include "canon.h"
+
+#define PD_STR2(x) #x
+#define PD_STR(x) PD_STR2(x)
 
 #define QUEUE_CAP 4096       /* pending puts; beyond this they are dropped */
 /* The writer lets puts gather for 10 ms: at ~25k misses/s that is ~250 rows
@@ -24,13 +28,27 @@
  * (BEGIN/COMMIT, WAL page writes), 14 % of a miss, on the cores the workers
  * need. */
 #define BATCH_DELAY_NS 10000000L
-#define KNOWN_MAX (4u << 20)    /* keys tracked in memory; beyond, no filter */
+/* Keys indexed in memory (16 bytes a slot, at most 7/10 full: <= 128 MiB at
+ * the limit, 192 MiB while the table grows to it).  Beyond it new results are not stored (counted as dropped). */
+#define KNOWN_MAX (4u << 20)
+/* The recently-hit map: HOT_SLOTS direct-mapped slots holding a copy of a
+ * key and its value, for values of at most HOT_VALUE_MAX bytes (a /force
+ * result is 160), so a repeated hit skips the SELECT.  Bounded: at most
+ * HOT_SLOTS * (PD_KEY_MAX + HOT_VALUE_MAX) bytes, ~5 MiB. */
+#define HOT_SLOTS 2048u
+#define HOT_VALUE_MAX 2048u
+
+/* The file format: PRAGMA user_version.  0 with a table "cache" is format 1
+ * (key TEXT PRIMARY KEY ... WITHOUT ROWID), migrated row for row at open;
+ * newer than this daemon's: not used (the daemon computes without it). */
+#define CACHE_FORMAT 2
 
 typedef struct {
     uint64_t hash;
     char *key;  /* one allocation: the key, its NUL, then the value */
     void *blob; /* points into key's allocation */
     size_t len;
+    int64_t id; /* the row id, once inserted (writer only) */
 } entry;
 
 typedef struct {
@@ -38,6 +56,17 @@ typedef struct {
     sqlite3 *db;
     sqlite3_stmt *sel;
 } reader;
+
+typedef struct {
+    uint64_t hash; /* 0 = empty */
+    int64_t id;    /* the row of the key; 0 = queued, not yet committed */
+} slot;
+
+typedef struct {
+    uint64_t hash;
+    size_t klen, vlen;
+    char *kv; /* klen bytes of key, then vlen bytes of value; NULL = empty */
+} hot_slot;
 
 struct pd_cache {
     char *path;
@@ -57,96 +86,164 @@ struct pd_cache {
     size_t head, tail; /* monotonic; [head, tail) pending */
     int stop;
 
-    /* The set of the 64-bit hashes of every key in the file or the queue
-     * (open addressing, 0 = empty), so a certain miss skips SQLite: most
-     * misses cost a hash probe instead of a ~5 us SELECT.  A hash collision
-     * only costs a SELECT; keys written by ANOTHER process after we opened
-     * are not in the set, so they are recomputed (never wrong). */
+    /* The index: the 64-bit hash of every key in the file or the queue ->
+     * its row id (open addressing).  The table results(id INTEGER PRIMARY
+     * KEY, key, value) has no index of its own: rows are appended in id
+     * order, so a batch of inserts dirties a few pages at the end of the
+     * B-tree instead of one random page per row (a keyed table of ~1.7 M
+     * random keys cost the writer ~2.5 us a row in WAL page writes).  A
+     * lookup reads the row by id and compares the FULL key, so a hash
+     * collision is only a miss, never a wrong answer.  A key not in the
+     * index is a certain miss (keys written by ANOTHER process after we
+     * opened are not in it, so they are recomputed: never wrong). */
     pthread_rwlock_t known_lk;
-    uint64_t *known;
-    size_t known_cap, known_n;
-    int known_on;
+    slot *known, *old; /* old: the table being moved into known (growing) */
+    size_t known_cap, known_n, old_cap, mig;
+    int known_full; /* no more keys can be added (limit or no memory) */
+
+    pthread_mutex_t hot_mu;
+    hot_slot *hot;
 
     atomic_uint_fast64_t hits, misses, stored, dropped, errors;
     atomic_int logged; /* one log line for runtime SQLite errors */
 };
 
-/* fnv1a: a 64-bit hash of a key, to skip most string compares. */
-static uint64_t fnv1a(const char *s)
+/* key_hash: a 64-bit hash of the n bytes of key s, 8 bytes a step (the
+ * index lives in memory only, so the hash need not be stable across
+ * builds); fnv1a, byte by byte, was a chain of ~110 dependent multiplies. */
+static uint64_t key_hash(const char *s, size_t n)
 {
-    uint64_t h = 1469598103934665603ull;
-    for (; *s; s++) h = (h ^ (unsigned char)*s) * 1099511628211ull;
-    return h;
+    uint64_t h = 0x9e3779b97f4a7c15ull ^ (uint64_t)n, w;
+    for (; n >= 8; s += 8, n -= 8) {
+        memcpy(&w, s, 8);
+        h = (h ^ w) * 0xff51afd7ed558ccdull;
+        h ^= h >> 32;
+    }
+    w = 0;
+    memcpy(&w, s, n);
+    h = (h ^ w) * 0xc4ceb9fe1a85ec53ull;
+    h ^= h >> 29;
+    h *= 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 32;
+    return h ? h : 1; /* 0 marks an empty slot */
 }
 
-/* known_insert: add h to the set (caller holds the write lock); grows the
- * table at half load; turns the filter off past KNOWN_MAX or on no memory. */
-static void known_insert(pd_cache *c, uint64_t h)
+/* find_in: the slot of h in tab (cap slots, a power of 2), or the empty
+ * slot where it would go. */
+static slot *find_in(slot *tab, size_t cap, uint64_t h)
 {
-    if (!c->known_on) return;
-    if (h == 0) h = 1;
-    if (2 * (c->known_n + 1) > c->known_cap) {
+    size_t j = (size_t)h & (cap - 1);
+    while (tab[j].hash && tab[j].hash != h) j = (j + 1) & (cap - 1);
+    return &tab[j];
+}
+
+/* known_slot: the slot holding h, in the table or (while it grows) the old
+ * one, or NULL (caller holds the lock). */
+static slot *known_slot(const pd_cache *c, uint64_t h)
+{
+    if (c->known_cap) {
+        slot *s = find_in(c->known, c->known_cap, h);
+        if (s->hash) return s;
+    }
+    if (c->old) {
+        slot *s = find_in(c->old, c->old_cap, h);
+        if (s->hash) return s;
+    }
+    return NULL;
+}
+
+/* migrate: move up to k more slots of the old table into the new one; free
+ * the old one when done.  The table grows INCREMENTALLY: rehashing 1.5 M
+ * keys at once stalled the worker that happened to add one for ~85 ms (the
+ * benchmark's /force-miss p99 went from 5 to 19-74 ms).  A key is in
+ * exactly one of the two tables (known_add looks in both before adding). */
+static void migrate(pd_cache *c, size_t k)
+{
+    for (; c->old && k && c->mig < c->old_cap; c->mig++, k--) {
+        const slot *o = &c->old[c->mig];
+        if (!o->hash) continue;
+        slot *t = find_in(c->known, c->known_cap, o->hash);
+        if (!t->hash) *t = *o;
+    }
+    if (c->old && c->mig == c->old_cap) {
+        free(c->old);
+        c->old = NULL;
+        c->old_cap = c->mig = 0;
+    }
+}
+
+/* known_add: make sure h is in the index (caller holds the write lock);
+ * set its id when id != 0.  Grows the table at 7/10 load, moving 16 old
+ * slots per call (done long before the new table is 7/10 full).  Returns
+ * 0, or -1 if h is absent and cannot be added (then known_full is set). */
+static int known_add(pd_cache *c, uint64_t h, int64_t id)
+{
+    slot *s = known_slot(c, h);
+    if (s) {
+        if (id) s->id = id;
+        return 0;
+    }
+    if (c->known_full) return -1;
+    if (c->known_n >= KNOWN_MAX) {
+        c->known_full = 1;
+        return -1;
+    }
+    migrate(c, 16);
+    if (c->old && 10 * (c->known_n + 1) > 7 * c->known_cap) migrate(c, (size_t)-1);
+    if (10 * (c->known_n + 1) > 7 * c->known_cap) {
         size_t cap = c->known_cap ? c->known_cap * 2 : 4096;
-        uint64_t *t = c->known_n < KNOWN_MAX ? calloc(cap, sizeof *t) : NULL;
+        slot *t = calloc(cap, sizeof *t);
         if (!t) {
-            c->known_on = 0;
-            free(c->known);
-            c->known = NULL;
-            return;
+            c->known_full = 1;
+            return -1;
         }
-        for (size_t i = 0; i < c->known_cap; i++) {
-            uint64_t v = c->known[i];
-            if (!v) continue;
-            size_t j = (size_t)v & (cap - 1);
-            while (t[j]) j = (j + 1) & (cap - 1);
-            t[j] = v;
-        }
-        free(c->known);
+        c->old = c->known;
+        c->old_cap = c->known_cap;
+        c->mig = 0;
         c->known = t;
         c->known_cap = cap;
+        if (!c->old_cap) {
+            free(c->old);
+            c->old = NULL;
+        }
+        migrate(c, 16);
     }
-    size_t j = (size_t)h & (c->known_cap - 1);
-    while (c->known[j] && c->known[j] != h) j = (j + 1) & (c->known_cap - 1);
-    if (!c->known[j]) {
-        c->known[j] = h;
-        c->known_n++;
-    }
+    s = find_in(c->known, c->known_cap, h);
+    s->hash = h;
+    s->id = id;
+    c->known_n++;
+    return 0;
 }
 
-/* known_maybe: 0 if key hash h is certainly not stored, else 1. */
-static int known_maybe(pd_cache *c, uint64_t h)
+/* known_lookup: 0 if h is certainly not stored; else 1, with the row id in
+ * *id (0 while the key is only queued). */
+static int known_lookup(pd_cache *c, uint64_t h, int64_t *id)
 {
-    int maybe = 1;
-    if (h == 0) h = 1;
     pthread_rwlock_rdlock(&c->known_lk);
-    if (c->known_on && c->known_cap == 0) {
-        maybe = 0; /* an empty set */
-    } else if (c->known_on) {
-        size_t j = (size_t)h & (c->known_cap - 1);
-        while (c->known[j] && c->known[j] != h) j = (j + 1) & (c->known_cap - 1);
-        maybe = c->known[j] != 0;
-    }
+    const slot *s = known_slot(c, h);
+    *id = s ? s->id : 0;
     pthread_rwlock_unlock(&c->known_lk);
-    return maybe;
+    return s != NULL;
 }
 
-static uint64_t fnv1a(const char *s);
-
-/* known_load: fill the set from the file's keys (at open). */
+/* known_load: fill the index from the file's rows (at open). */
 static void known_load(pd_cache *c)
 {
     sqlite3_stmt *st = NULL;
-    c->known_on = 1;
-    if (sqlite3_prepare_v2(c->wdb, "SELECT key FROM cache", -1, &st, NULL) != SQLITE_OK) {
-        c->known_on = 0;
+    if (sqlite3_prepare_v2(c->wdb, "SELECT id, key FROM results", -1, &st, NULL) != SQLITE_OK) {
+        c->known_full = 1;
         return;
     }
     int rc;
-    while (c->known_on && (rc = sqlite3_step(st)) == SQLITE_ROW) {
-        const unsigned char *k = sqlite3_column_text(st, 0);
-        if (k) known_insert(c, fnv1a((const char *)k));
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+        const char *k = (const char *)sqlite3_column_text(st, 1);
+        int kl = sqlite3_column_bytes(st, 1);
+        if (k && known_add(c, key_hash(k, (size_t)kl), sqlite3_column_int64(st, 0)) != 0) {
+            fprintf(stderr, "pendulard: cache %s: more than %u entries; the rest are not used\n",
+                    c->path, KNOWN_MAX);
+            break;
+        }
     }
-    if (c->known_on && rc != SQLITE_DONE) c->known_on = 0;
     sqlite3_finalize(st);
 }
 
@@ -160,7 +257,7 @@ static void log_runtime_error(pd_cache *c, sqlite3 *db, const char *what)
 }
 
 /* open_conn: one connection with the daemon's settings.  Returns NULL and
- * logs on failure.  create: also set WAL and create the table. */
+ * logs on failure.  create: also set WAL (the schema is set_schema's). */
 static sqlite3 *open_conn(const char *path, int create, int busy_ms)
 {
     sqlite3 *db = NULL;
@@ -175,9 +272,7 @@ static sqlite3 *open_conn(const char *path, int create, int busy_ms)
         "PRAGMA synchronous=NORMAL;"
         /* A 16 MiB page cache: with the default 2 MiB the writer re-reads
          * B-tree pages once the file outgrows it. */
-        "PRAGMA cache_size=-16384;"
-        "CREATE TABLE IF NOT EXISTS cache(key TEXT PRIMARY KEY, value BLOB NOT NULL) "
-        "WITHOUT ROWID;";
+        "PRAGMA cache_size=-16384;";
     /* Readers only touch the schema, which fails early on a corrupt file. */
     rc = sqlite3_exec(db, create ? setup : "SELECT count(*) FROM sqlite_master;", NULL, NULL,
                       &msg);
@@ -189,6 +284,65 @@ err:
     sqlite3_free(msg);
     sqlite3_close(db);
     return NULL;
+}
+
+/* int_query: the integer of a one-row query, or -1 on error. */
+static long long int_query(sqlite3 *db, const char *sql)
+{
+    sqlite3_stmt *st = NULL;
+    long long v = -1;
+    if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
+        v = sqlite3_column_int64(st, 0);
+    sqlite3_finalize(st);
+    return v;
+}
+
+/* set_schema: create the format-CACHE_FORMAT table, or check it, or migrate
+ * a format-1 file (every row kept: its keys are the same text), in one
+ * transaction.  Returns 0, or -1 after logging (the file is then not used;
+ * a file of a NEWER format is left untouched). */
+static int set_schema(sqlite3 *db, const char *path)
+{
+    char *msg = NULL;
+    if (sqlite3_exec(db, "BEGIN IMMEDIATE", NULL, NULL, &msg) != SQLITE_OK) goto err;
+    long long v = int_query(db, "PRAGMA user_version");
+    long long old = int_query(
+        db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'cache'");
+    if (v < 0 || old < 0) goto err;
+    if (v != 0 && v != CACHE_FORMAT) {
+        sqlite3_exec(db, "ROLLBACK", NULL, NULL, NULL);
+        fprintf(stderr,
+                "pendulard: cache %s has format %lld, this daemon reads %d; running without "
+                "a cache (the file is left as it is)\n",
+                path, v, CACHE_FORMAT);
+        return -1;
+    }
+    if (sqlite3_exec(db,
+                     "CREATE TABLE IF NOT EXISTS results(id INTEGER PRIMARY KEY, "
+                     "key TEXT NOT NULL, value BLOB NOT NULL);",
+                     NULL, NULL, &msg) != SQLITE_OK)
+        goto err;
+    if (v == 0 && old > 0) {
+        if (sqlite3_exec(db, "INSERT INTO results(key, value) SELECT key, value FROM cache;",
+                         NULL, NULL, &msg) != SQLITE_OK)
+            goto err;
+        long long n = (long long)sqlite3_changes64(db);
+        if (sqlite3_exec(db, "DROP TABLE cache;", NULL, NULL, &msg) != SQLITE_OK) goto err;
+        fprintf(stderr, "pendulard: cache %s: %lld entries migrated from format 1 to %d\n", path,
+                n, CACHE_FORMAT);
+    }
+    if (v != CACHE_FORMAT &&
+        sqlite3_exec(db, "PRAGMA user_version = " PD_STR(CACHE_FORMAT), NULL, NULL, &msg) !=
+            SQLITE_OK)
+        goto err;
+    if (sqlite3_exec(db, "COMMIT", NULL, NULL, &msg) != SQLITE_OK) goto err;
+    return 0;
+err:
+    fprintf(stderr, "pendulard: cache %s unusable (%s); running without a cache\n", path,
+            msg ? msg : sqlite3_errmsg(db));
+    sqlite3_free(msg);
+    sqlite3_exec(db, "ROLLBACK", NULL, NULL, NULL);
+    return -1;
 }
 
 /* take_batch: wait for pending entries (or stop); returns the end of the
@@ -220,11 +374,13 @@ static size_t commit_batch(pd_cache *c, size_t from, size_t to)
     }
     for (size_t i = from; i != to; i++) {
         entry *e = &c->queue[i % QUEUE_CAP];
+        e->id = 0;
         sqlite3_bind_text(c->ins, 1, e->key, -1, SQLITE_STATIC);
         sqlite3_bind_blob(c->ins, 2, e->blob, (int)e->len, SQLITE_STATIC);
         int rc = sqlite3_step(c->ins);
         sqlite3_reset(c->ins);
         sqlite3_clear_bindings(c->ins);
+        e->id = sqlite3_last_insert_rowid(c->wdb);
         if (rc != SQLITE_DONE) {
             log_runtime_error(c, c->wdb, "INSERT");
             sqlite3_exec(c->wdb, "ROLLBACK", NULL, NULL, NULL);
@@ -254,6 +410,17 @@ static void *writer_main(void *arg)
         size_t n = commit_batch(c, from, to);
         atomic_fetch_add(&c->stored, n);
         atomic_fetch_add(&c->dropped, (to - from) - n);
+        /* Committed rows get their ids in the index BEFORE they leave the
+         * queue, so a reader that no longer finds one in the queue finds
+         * its id (see pd_cache_get). */
+        if (n) {
+            pthread_rwlock_wrlock(&c->known_lk);
+            for (size_t i = from; i != to; i++) {
+                entry *e = &c->queue[i % QUEUE_CAP];
+                if (e->id > 0) known_add(c, e->hash, e->id);
+            }
+            pthread_rwlock_unlock(&c->known_lk);
+        }
         pthread_mutex_lock(&c->qmu);
         for (size_t i = from; i != to; i++) {
             entry *e = &c->queue[i % QUEUE_CAP];
@@ -283,9 +450,12 @@ pd_cache *pd_cache_open(const char *path, int nreaders)
     for (int i = 0; i < c->nreaders && c->readers; i++)
         pthread_mutex_init(&c->readers[i].mu, NULL);
     if (!c->path || !c->readers) goto err;
+    c->hot = calloc(HOT_SLOTS, sizeof *c->hot);
+    pthread_mutex_init(&c->hot_mu, NULL);
+    if (!c->hot) goto err;
     c->wdb = open_conn(path, 1, 5000);
-    if (!c->wdb) goto err;
-    if (sqlite3_prepare_v2(c->wdb, "INSERT OR REPLACE INTO cache(key, value) VALUES(?1, ?2)",
+    if (!c->wdb || set_schema(c->wdb, path) != 0) goto err;
+    if (sqlite3_prepare_v2(c->wdb, "INSERT INTO results(key, value) VALUES(?1, ?2)",
                            -1, &c->ins, NULL) != SQLITE_OK ||
         sqlite3_prepare_v2(c->wdb, "BEGIN", -1, &c->begin, NULL) != SQLITE_OK ||
         sqlite3_prepare_v2(c->wdb, "COMMIT", -1, &c->commit, NULL) != SQLITE_OK) {
@@ -298,7 +468,7 @@ pd_cache *pd_cache_open(const char *path, int nreaders)
         reader *r = &c->readers[i];
         r->db = open_conn(path, 0, 200);
         if (!r->db) goto err;
-        if (sqlite3_prepare_v2(r->db, "SELECT value FROM cache WHERE key = ?1", -1, &r->sel,
+        if (sqlite3_prepare_v2(r->db, "SELECT key, value FROM results WHERE id = ?1", -1, &r->sel,
                                NULL) != SQLITE_OK) {
             fprintf(stderr, "pendulard: cache %s unusable (%s); running without a cache\n",
                     path, sqlite3_errmsg(r->db));
@@ -339,11 +509,23 @@ void pd_cache_close(pd_cache *c)
     pthread_mutex_destroy(&c->qmu);
     pthread_rwlock_destroy(&c->known_lk);
     free(c->known);
+    free(c->old);
+    for (size_t i = 0; c->hot && i < HOT_SLOTS; i++) free(c->hot[i].kv);
+    free(c->hot);
+    pthread_mutex_destroy(&c->hot_mu);
     pthread_cond_destroy(&c->qcv);
     pthread_cond_destroy(&c->donecv);
     free(c->readers);
     free(c->path);
     free(c);
+}
+
+/* copy_out: a malloc'd copy of n bytes (at least 1 allocated). */
+static void *copy_out(const void *v, size_t n)
+{
+    void *p = malloc(n ? n : 1);
+    if (p && n) memcpy(p, v, n);
+    return p;
 }
 
 /* queue_get: look key up among the pending puts (newest first); on a hit
@@ -352,12 +534,11 @@ static int queue_get(pd_cache *c, const char *key, uint64_t h, void **blob, size
 {
     int found = 0;
     pthread_mutex_lock(&c->qmu);
-    for (size_t i = c->tail; i != c->head && !found; i--) {
+    for (size_t i = c->tail; i != c->head; i--) {
         entry *e = &c->queue[(i - 1) % QUEUE_CAP];
         if (e->hash == h && strcmp(e->key, key) == 0) {
-            *blob = malloc(e->len ? e->len : 1);
+            *blob = copy_out(e->blob, e->len);
             if (*blob) {
-                memcpy(*blob, e->blob, e->len);
                 *len = e->len;
                 found = 1;
             }
@@ -366,6 +547,44 @@ static int queue_get(pd_cache *c, const char *key, uint64_t h, void **blob, size
     }
     pthread_mutex_unlock(&c->qmu);
     return found;
+}
+
+/* hot_get: look key (kl bytes, hash h) up in the recently-hit map; the full
+ * key is compared.  Returns 1 on a hit (value copied out). */
+static int hot_get(pd_cache *c, const char *key, size_t kl, uint64_t h, void **blob, size_t *len)
+{
+    int found = 0;
+    hot_slot *s = &c->hot[h & (HOT_SLOTS - 1)];
+    pthread_mutex_lock(&c->hot_mu);
+    if (s->kv && s->hash == h && s->klen == kl && memcmp(s->kv, key, kl) == 0) {
+        *blob = copy_out(s->kv + kl, s->vlen);
+        if (*blob) {
+            *len = s->vlen;
+            found = 1;
+        }
+    }
+    pthread_mutex_unlock(&c->hot_mu);
+    return found;
+}
+
+/* hot_put: remember (key, value) in the recently-hit map (small values). */
+static void hot_put(pd_cache *c, const char *key, size_t kl, uint64_t h, const void *v,
+                    size_t vl)
+{
+    if (vl > HOT_VALUE_MAX) return;
+    char *kv = malloc(kl + vl + 1);
+    if (!kv) return;
+    memcpy(kv, key, kl);
+    if (vl) memcpy(kv + kl, v, vl);
+    hot_slot *s = &c->hot[h & (HOT_SLOTS - 1)];
+    pthread_mutex_lock(&c->hot_mu);
+    char *old = s->kv;
+    s->hash = h;
+    s->klen = kl;
+    s->vlen = vl;
+    s->kv = kv;
+    pthread_mutex_unlock(&c->hot_mu);
+    free(old);
 }
 
 /* my_reader: this thread's reader connection (assigned round-robin on the
@@ -377,40 +596,62 @@ static reader *my_reader(pd_cache *c)
     return &c->readers[idx % c->nreaders];
 }
 
-/* db_get: look key up in SQLite.  Returns 1 on a hit (value copied out). */
-static int db_get(pd_cache *c, const char *key, void **blob, size_t *len)
+/* db_get: read row id; a hit only if its key is key (kl bytes), so a hash
+ * collision is a miss.  Returns 1 on a hit (value copied out). */
+static int db_get(pd_cache *c, int64_t id, const char *key, size_t kl, uint64_t h, void **blob,
+                  size_t *len)
 {
     reader *r = my_reader(c);
     int found = 0;
     pthread_mutex_lock(&r->mu);
-    sqlite3_bind_text(r->sel, 1, key, -1, SQLITE_TRANSIENT);
+    sqlite3_bind_int64(r->sel, 1, id);
     int rc = sqlite3_step(r->sel);
     if (rc == SQLITE_ROW) {
-        const void *v = sqlite3_column_blob(r->sel, 0);
-        int n = sqlite3_column_bytes(r->sel, 0);
-        *blob = malloc(n > 0 ? (size_t)n : 1);
-        if (*blob) {
-            if (n > 0) memcpy(*blob, v, (size_t)n);
-            *len = (size_t)n;
-            found = 1;
+        const char *k = (const char *)sqlite3_column_text(r->sel, 0);
+        size_t n0 = (size_t)sqlite3_column_bytes(r->sel, 0);
+        const void *v = sqlite3_column_blob(r->sel, 1);
+        size_t n = (size_t)sqlite3_column_bytes(r->sel, 1);
+        if (k && n0 == kl && memcmp(k, key, kl) == 0) {
+            *blob = copy_out(v, n);
+            if (*blob) {
+                *len = n;
+                found = 1;
+                hot_put(c, key, kl, h, v, n);
+            }
         }
     } else if (rc != SQLITE_DONE) {
         log_runtime_error(c, r->db, "SELECT");
     }
     sqlite3_reset(r->sel);
-    sqlite3_clear_bindings(r->sel);
     pthread_mutex_unlock(&r->mu);
     return found;
 }
 
-/* pd_cache_get: see cache.h.  Queue first, then SQLite (see the top). */
+/* lookup: the index, then the queue or the recently-hit map, then SQLite.
+ * An id of 0 means "queued": the writer sets the id in the index before it
+ * removes the entry from the queue, so if the queue no longer has it, a
+ * second look at the index has its id. */
+static int lookup(pd_cache *c, const char *key, void **blob, size_t *len)
+{
+    size_t kl = strlen(key);
+    uint64_t h = key_hash(key, kl);
+    int64_t id;
+    if (!known_lookup(c, h, &id)) return 0;
+    if (id == 0) {
+        if (queue_get(c, key, h, blob, len)) return 1;
+        known_lookup(c, h, &id);
+        if (id == 0) return 0; /* its commit failed */
+    }
+    return hot_get(c, key, kl, h, blob, len) || db_get(c, id, key, kl, h, blob, len) ||
+           queue_get(c, key, h, blob, len); /* a hash collision with a queued key */
+}
+
+/* pd_cache_get: see cache.h. */
 int pd_cache_get(pd_cache *c, const char *key, void **blob, size_t *len)
 {
-    uint64_t h = fnv1a(key);
     *blob = NULL;
     *len = 0;
-    int hit = known_maybe(c, h) &&
-              (queue_get(c, key, h, blob, len) || db_get(c, key, blob, len));
+    int hit = lookup(c, key, blob, len);
     atomic_fetch_add(hit ? &c->hits : &c->misses, 1);
     return hit;
 }
@@ -419,7 +660,7 @@ int pd_cache_get(pd_cache *c, const char *key, void **blob, size_t *len)
 void pd_cache_put(pd_cache *c, const char *key, const void *blob, size_t len)
 {
     size_t kl = strlen(key);
-    entry e = {fnv1a(key), malloc(kl + 1 + len), NULL, len};
+    entry e = {key_hash(key, kl), malloc(kl + 1 + len), NULL, len, 0};
     if (!e.key) goto drop;
     memcpy(e.key, key, kl + 1);
     e.blob = e.key + kl + 1;
@@ -429,11 +670,15 @@ void pd_cache_put(pd_cache *c, const char *key, const void *blob, size_t len)
         pthread_mutex_unlock(&c->qmu);
         goto drop;
     }
+    pthread_rwlock_wrlock(&c->known_lk);
+    int added = known_add(c, e.hash, 0);
+    pthread_rwlock_unlock(&c->known_lk);
+    if (added != 0) { /* the index is full: the row could never be found */
+        pthread_mutex_unlock(&c->qmu);
+        goto drop;
+    }
     c->queue[c->tail % QUEUE_CAP] = e;
     c->tail++;
-    pthread_rwlock_wrlock(&c->known_lk);
-    known_insert(c, e.hash);
-    pthread_rwlock_unlock(&c->known_lk);
     pthread_cond_signal(&c->qcv);
     pthread_mutex_unlock(&c->qmu);
     return;

@@ -1,8 +1,14 @@
 /*
  * cache.h — the SQLite result cache of pendulard.
  *
- * One table, cache(key TEXT PRIMARY KEY, value BLOB) WITHOUT ROWID, in WAL
- * mode with synchronous=NORMAL and a busy timeout.  Connections: one reader
+ * One table, results(id INTEGER PRIMARY KEY, key TEXT, value BLOB), rows
+ * appended in id order, and an in-memory index from a 64-bit hash of each
+ * key to its row id (built at open from the file, bounded to 4 M keys; past
+ * that new results are not stored, counted as dropped).  A lookup reads the
+ * row by id and compares the full key, so a hash collision is a miss, never
+ * a wrong answer.  A small recently-hit map (full keys compared; values of
+ * at most 2 KiB, ~5 MiB in all) lets a repeated hit skip SQLite.  WAL mode
+ * with synchronous=NORMAL and a busy timeout.  Connections: one reader
  * connection per worker thread (each thread is given its own on first use;
  * each has its own prepared SELECT and a mutex that is in practice never
  * contended), and ONE writer connection owned by a writer thread.  Puts are
@@ -12,6 +18,11 @@
  * Entries stay visible to pd_cache_get while queued, so a request that
  * follows a miss always hits.  When the queue is full an entry is dropped
  * (counted): the cache is an optimisation, never a source of failure.
+ *
+ * File format: PRAGMA user_version 2.  A format-1 file (user_version 0, the
+ * table cache(key TEXT PRIMARY KEY, value BLOB) WITHOUT ROWID, the same key
+ * text) is migrated at open, every row kept; a file of any other format is
+ * left untouched and the daemon runs without a cache (one log line).
  *
  * Any SQLite error degrades to "miss" or "not stored" with one log line; a
  * file that cannot be opened as a database makes pd_cache_open return NULL

@@ -4,13 +4,14 @@
  * share a key, −0.0 is +0.0, distinct parameters never share one), the
  * bit-exact encodings, the status table (nothing a client sends is a 5xx),
  * the route table, the cache module itself (put visible at once, reopen,
- * flush), that api/openapi.yaml is exactly what the YAML emitter makes
+ * flush, many keys, a format-1 file migrated, an unknown format left alone), that api/openapi.yaml is exactly what the YAML emitter makes
  * of api/openapi.json, and that the hot path's own number conversions
  * (numfmt.c) and request reader fast path (input.c) give exactly what glibc
  * and jansson give.
  */
 #include "testutil.h"
 
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include "cache.h"
@@ -441,6 +442,125 @@ static void test_fast_parse(void **state)
     }
 }
 
+/* rm_db: remove an SQLite file and its WAL/shm companions. */
+static void rm_db(const char *path)
+{
+    char p2[200];
+    remove(path);
+    snprintf(p2, sizeof p2, "%s-wal", path);
+    remove(p2);
+    snprintf(p2, sizeof p2, "%s-shm", path);
+    remove(p2);
+}
+
+/* sql_int: the integer of a one-row query on the file at path. */
+static long long sql_int(const char *path, const char *sql)
+{
+    sqlite3 *db = NULL;
+    sqlite3_stmt *st = NULL;
+    long long v = -1;
+    assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
+    if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
+        v = sqlite3_column_int64(st, 0);
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+    return v;
+}
+
+/* test_cache_many: more keys than the index's first table and than the
+ * recently-hit map, each found (queued, committed, after a reopen, twice),
+ * with its own value; similar keys never mix. */
+static void test_cache_many(void **state)
+{
+    (void)state;
+    char path[128], k[64], v[64];
+    snprintf(path, sizeof path, "/tmp/pendulard-unit-many-%d.sqlite", (int)getpid());
+    rm_db(path);
+    enum { N = 6000 };
+    for (int pass = 0; pass < 3; pass++) {
+        pd_cache *c = pd_cache_open(path, 1);
+        assert_non_null(c);
+        for (int i = 0; i < N; i++) {
+            snprintf(k, sizeof k, "F1|key|%d", i);
+            snprintf(v, sizeof v, "value of %d", i);
+            void *b;
+            size_t n;
+            if (pass == 0) {
+                assert_int_equal(pd_cache_get(c, k, &b, &n), 0);
+                pd_cache_put(c, k, v, strlen(v));
+                if (i % 1000 == 999) assert_int_equal(pd_cache_flush(c, 5000), 0);
+            }
+            for (int rep = 0; rep < 2; rep++) {
+                assert_int_equal(pd_cache_get(c, k, &b, &n), 1);
+                assert_int_equal(n, strlen(v));
+                assert_memory_equal(b, v, n);
+                free(b);
+            }
+        }
+        snprintf(k, sizeof k, "F1|key|%d", N);
+        void *b;
+        size_t n;
+        assert_int_equal(pd_cache_get(c, k, &b, &n), 0);
+        assert_int_equal(pd_cache_flush(c, 5000), 0);
+        pd_cache_stats s;
+        pd_cache_get_stats(c, &s);
+        assert_int_equal(s.dropped, 0);
+        assert_int_equal(s.stored, pass == 0 ? N : 0);
+        pd_cache_close(c);
+    }
+    assert_int_equal(sql_int(path, "SELECT count(*) FROM results"), N);
+    rm_db(path);
+}
+
+/* test_cache_format: a format-1 file (the old keyed table) is migrated with
+ * every row; a file of an unknown format is not used and left untouched. */
+static void test_cache_format(void **state)
+{
+    (void)state;
+    char path[128];
+    snprintf(path, sizeof path, "/tmp/pendulard-unit-fmt-%d.sqlite", (int)getpid());
+    rm_db(path);
+    sqlite3 *db = NULL;
+    assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
+    assert_int_equal(sqlite3_exec(db,
+                                  "CREATE TABLE cache(key TEXT PRIMARY KEY, value BLOB NOT NULL) "
+                                  "WITHOUT ROWID;"
+                                  "INSERT INTO cache VALUES('k-old-1', x'0102'), "
+                                  "('k-old-2', x'030405');",
+                                  NULL, NULL, NULL),
+                     SQLITE_OK);
+    sqlite3_close(db);
+    pd_cache *c = pd_cache_open(path, 1);
+    assert_non_null(c);
+    void *b;
+    size_t n;
+    assert_int_equal(pd_cache_get(c, "k-old-2", &b, &n), 1);
+    assert_int_equal(n, 3);
+    assert_memory_equal(b, "\x03\x04\x05", 3);
+    free(b);
+    assert_int_equal(pd_cache_get(c, "k-old-1", &b, &n), 1);
+    assert_int_equal(n, 2);
+    free(b);
+    assert_int_equal(pd_cache_get(c, "k-old-3", &b, &n), 0);
+    pd_cache_close(c);
+    assert_int_equal(sql_int(path, "PRAGMA user_version"), 2);
+    assert_int_equal(sql_int(path, "SELECT count(*) FROM results"), 2);
+    assert_int_equal(
+        sql_int(path, "SELECT count(*) FROM sqlite_master WHERE name = 'cache'"), 0);
+    rm_db(path);
+
+    assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
+    assert_int_equal(sqlite3_exec(db, "CREATE TABLE t(x); PRAGMA user_version = 7;", NULL, NULL,
+                                  NULL),
+                     SQLITE_OK);
+    sqlite3_close(db);
+    assert_null(pd_cache_open(path, 1));
+    assert_int_equal(sql_int(path, "PRAGMA user_version"), 7);
+    assert_int_equal(
+        sql_int(path, "SELECT count(*) FROM sqlite_master WHERE name = 'results'"), 0);
+    rm_db(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -449,7 +569,8 @@ int main(void)
         cmocka_unit_test(test_status_table), cmocka_unit_test(test_routes),
         cmocka_unit_test(test_cache_module), cmocka_unit_test(test_spec_yaml_in_sync),
         cmocka_unit_test(test_numfmt_glibc), cmocka_unit_test(test_key_text),
-        cmocka_unit_test(test_fast_parse),
+        cmocka_unit_test(test_fast_parse),   cmocka_unit_test(test_cache_many),
+        cmocka_unit_test(test_cache_format),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
