@@ -192,6 +192,9 @@ static void test_errors_400(void **state)
     expect_error("/force", "{\"radius_a\":", NULL, 400, "invalid_json", NULL);
     expect_error("/force", "[1,2]", NULL, 400, "invalid_json", NULL);
     expect_error("/force", "", NULL, 400, "invalid_json", NULL);
+    /* a parse error that quotes invalid UTF-8 (a broken \u escape, then a
+       stray 0xd0 byte) is still a 400, not a 500 */
+    expect_error("/force", "{\"ra\\u000\xd0\x9b\":1}", NULL, 400, "invalid_json", NULL);
     expect_error("/force",
                  "{\"radius_a\":1,\"radius_a\":2,\"radius_b\":1,\"separation\":0,"
                  "\"volume\":1e-3,\"contact_angle\":0,\"surface_tension\":0.07}",
