@@ -22,7 +22,11 @@
 #define PD_STR2(x) #x
 #define PD_STR(x) PD_STR2(x)
 
-#define QUEUE_CAP 4096       /* pending puts; beyond this they are dropped */
+/* Pending puts; beyond this they are dropped.  16384: ~0.3 s of misses at
+ * the benchmark's rate (4096 dropped a few thousand when a checkpoint held
+ * the writer up). */
+#define QUEUE_CAP 16384
+#define INS_ROWS 16 /* rows per INSERT statement in a full group */
 /* The writer lets puts gather for 10 ms: at ~25k misses/s that is ~250 rows
  * per transaction; with 2 ms the writer thread cost 4.1 us of CPU per miss
  * (BEGIN/COMMIT, WAL page writes), 14 % of a miss, on the cores the workers
@@ -75,7 +79,7 @@ struct pd_cache {
     atomic_int next_reader;
 
     sqlite3 *wdb;
-    sqlite3_stmt *ins, *begin, *commit;
+    sqlite3_stmt *ins, *insn, *begin, *commit;
     pthread_t writer;
     int writer_started;
 
@@ -372,21 +376,32 @@ static size_t commit_batch(pd_cache *c, size_t from, size_t to)
         log_runtime_error(c, c->wdb, "BEGIN");
         return 0;
     }
-    for (size_t i = from; i != to; i++) {
-        entry *e = &c->queue[i % QUEUE_CAP];
-        e->id = 0;
-        sqlite3_bind_text(c->ins, 1, e->key, -1, SQLITE_STATIC);
-        sqlite3_bind_blob(c->ins, 2, e->blob, (int)e->len, SQLITE_STATIC);
-        int rc = sqlite3_step(c->ins);
-        sqlite3_reset(c->ins);
-        sqlite3_clear_bindings(c->ins);
-        e->id = sqlite3_last_insert_rowid(c->wdb);
+    for (size_t i = from; i != to;) {
+        /* INS_ROWS rows per statement where there are that many left: the
+         * per-statement cost (step, reset, bind) was most of a row's. */
+        size_t k = to - i >= INS_ROWS ? INS_ROWS : 1;
+        sqlite3_stmt *st = k == INS_ROWS ? c->insn : c->ins;
+        for (size_t j = 0; j < k; j++) {
+            entry *e = &c->queue[(i + j) % QUEUE_CAP];
+            sqlite3_bind_text(st, (int)(2 * j + 1), e->key, -1, SQLITE_STATIC);
+            sqlite3_bind_blob(st, (int)(2 * j + 2), e->blob, (int)e->len, SQLITE_STATIC);
+        }
+        int rc = sqlite3_step(st);
+        sqlite3_reset(st);
+        sqlite3_clear_bindings(st);
         if (rc != SQLITE_DONE) {
             log_runtime_error(c, c->wdb, "INSERT");
             sqlite3_exec(c->wdb, "ROLLBACK", NULL, NULL, NULL);
             return 0;
         }
-        n++;
+        /* The rows of one statement get consecutive ids, the last one's
+         * last (max + 1 each; we hold the write lock).  Were that ever not
+         * so, the full-key compare of a lookup makes it a miss. */
+        int64_t last = sqlite3_last_insert_rowid(c->wdb);
+        for (size_t j = 0; j < k; j++)
+            c->queue[(i + j) % QUEUE_CAP].id = last - (int64_t)(k - 1 - j);
+        i += k;
+        n += k;
     }
     int crc = sqlite3_step(c->commit);
     sqlite3_reset(c->commit);
@@ -455,8 +470,11 @@ pd_cache *pd_cache_open(const char *path, int nreaders)
     if (!c->hot) goto err;
     c->wdb = open_conn(path, 1, 5000);
     if (!c->wdb || set_schema(c->wdb, path) != 0) goto err;
+    char insn_sql[64 + 6 * INS_ROWS] = "INSERT INTO results(key, value) VALUES(?,?)";
+    for (int j = 1; j < INS_ROWS; j++) strcat(insn_sql, ",(?,?)");
     if (sqlite3_prepare_v2(c->wdb, "INSERT INTO results(key, value) VALUES(?1, ?2)",
                            -1, &c->ins, NULL) != SQLITE_OK ||
+        sqlite3_prepare_v2(c->wdb, insn_sql, -1, &c->insn, NULL) != SQLITE_OK ||
         sqlite3_prepare_v2(c->wdb, "BEGIN", -1, &c->begin, NULL) != SQLITE_OK ||
         sqlite3_prepare_v2(c->wdb, "COMMIT", -1, &c->commit, NULL) != SQLITE_OK) {
         fprintf(stderr, "pendulard: cache %s unusable (%s); running without a cache\n", path,
@@ -503,6 +521,7 @@ void pd_cache_close(pd_cache *c)
         pthread_mutex_destroy(&c->readers[i].mu);
     }
     sqlite3_finalize(c->ins);
+    sqlite3_finalize(c->insn);
     sqlite3_finalize(c->begin);
     sqlite3_finalize(c->commit);
     sqlite3_close(c->wdb); /* the last close checkpoints and removes the WAL */
