@@ -49,12 +49,7 @@ static int teardown(void **state)
             free(log);
         }
     teardown_failed = !(a == 0 && b == 0);
-    char p[160];
-    remove(cache_file);
-    snprintf(p, sizeof p, "%s-wal", cache_file);
-    remove(p);
-    snprintf(p, sizeof p, "%s-shm", cache_file);
-    remove(p);
+    remove_sqlite(cache_file);
     remove(cached_srv.log);
     remove(fresh_srv.log);
     curl_global_cleanup();

@@ -121,12 +121,7 @@ static void test_concurrent_clients(void **state)
     json_decref(j);
     assert_int_equal(srv_stop(&s, SIGINT), 0);
     remove(s.log);
-    char p2[160];
-    remove(cache);
-    snprintf(p2, sizeof p2, "%s-wal", cache);
-    remove(p2);
-    snprintf(p2, sizeof p2, "%s-shm", cache);
-    remove(p2);
+    remove_sqlite(cache);
 }
 
 /* connect_to: a TCP socket connected to 127.0.0.1:port, or -1. */

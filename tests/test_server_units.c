@@ -219,12 +219,7 @@ static void test_cache_module(void **state)
     assert_memory_equal(b, "value-1", 7);
     free(b);
     pd_cache_close(c);
-    char p2[160];
-    remove(path);
-    snprintf(p2, sizeof p2, "%s-wal", path);
-    remove(p2);
-    snprintf(p2, sizeof p2, "%s-shm", path);
-    remove(p2);
+    remove_sqlite(path);
 }
 
 /* read_all: a whole file (malloc'd, NUL-terminated), or NULL. */
@@ -445,12 +440,7 @@ static void test_fast_parse(void **state)
 /* rm_db: remove an SQLite file and its WAL/shm companions. */
 static void rm_db(const char *path)
 {
-    char p2[200];
-    remove(path);
-    snprintf(p2, sizeof p2, "%s-wal", path);
-    remove(p2);
-    snprintf(p2, sizeof p2, "%s-shm", path);
-    remove(p2);
+    remove_sqlite(path);
 }
 
 /* sql_int: the integer of a one-row query on the file at path. */

@@ -45,4 +45,16 @@ static inline double rel_diff(double a, double b)
         if (!isfinite(x_)) fail_msg("%s = %g is not finite", #x, x_);       \
     } while (0)
 
+/* remove_sqlite: delete an SQLite database file and its -wal and -shm
+ * companions (missing ones are fine). */
+static inline void remove_sqlite(const char *path)
+{
+    char p[512];
+    remove(path);
+    snprintf(p, sizeof p, "%s-wal", path);
+    remove(p);
+    snprintf(p, sizeof p, "%s-shm", path);
+    remove(p);
+}
+
 #endif
