@@ -294,11 +294,21 @@ pendular_status pendular_solve(const pendular_ncase *nc, const pendular_options 
     return solve_known_rupture(nc, &e, d_rup, warm, out, err);
 }
 
+/* set_labels: out's static model and criterion names under options o (NULL:
+ * defaults); an unknown model (a validation failure) is labelled
+ * "toroidal", an unknown criterion "lian". */
+static void set_labels(pendular_result *out, const pendular_options *o)
+{
+    pendular_options e = effective(o);
+    const pendular_model_type *m = pendular_model_find(e.model);
+    out->model = m ? m->name : "toroidal";
+    out->rupture_criterion = strcmp(e.rupture, "model") == 0 ? "model" : "lian";
+}
+
 /* pendular_rescale: see pendular.h. */
 void pendular_rescale(const pendular_case *c, const pendular_ncase *nc, const pendular_nresult *nr,
                       const pendular_options *o, pendular_result *out)
 {
-    pendular_options e = effective(o);
     int sw = c->radius_b > c->radius_a;
     double R = sw ? c->radius_b : c->radius_a, sigma = c->surface_tension;
     double fscale = M_PI * R * sigma;
@@ -318,8 +328,7 @@ void pendular_rescale(const pendular_case *c, const pendular_ncase *nc, const pe
     out->centre_y = nr->centre_y * R;
     out->ruptured = nr->ruptured;
     out->rupture_distance = nr->rupture_distance * R;
-    out->rupture_criterion = strcmp(e.rupture, "model") == 0 ? "model" : "lian";
-    out->model = pendular_model_find(e.model)->name;
+    set_labels(out, o);
     out->iterations = nr->iterations;
     out->residual = nr->residual;
     out->status = PENDULAR_OK;
@@ -331,13 +340,10 @@ void pendular_rescale(const pendular_case *c, const pendular_ncase *nc, const pe
 static pendular_status fail_result(pendular_result *out, const pendular_options *o,
                                    const pendular_error *err)
 {
-    pendular_options e = effective(o);
     memset(out, 0, sizeof *out);
     out->status = err->status;
     out->error = *err;
-    out->rupture_criterion = (e.rupture && strcmp(e.rupture, "model") == 0) ? "model" : "lian";
-    const pendular_model_type *m = pendular_model_find(e.model);
-    out->model = m ? m->name : "toroidal";
+    set_labels(out, o);
     return err->status;
 }
 
