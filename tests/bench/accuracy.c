@@ -276,6 +276,10 @@ static void convex_table(void)
                 printf("      %+7.1f%% %s", 100 * (a.force - b.force) / fabs(b.force),
                        a.meridian_radius < 0 ? "cx" : "cc");
         }
+        printf("\n");
+    }
+}
+
 /* find_setting: the index of the setting (model, label), or -1. */
 static int find_setting(const char *model, const char *label)
 {
