@@ -306,6 +306,21 @@ pendular_status pendular_field_check(const pendular_field *f, const void *base,
     return unknown_choice(f, s, err);
 }
 
+/* pendular_field_check_mask: see model.h. */
+pendular_status pendular_field_check_mask(uint64_t mask, const void *base, pendular_error *err)
+{
+    for (size_t i = 0; mask && i < NFIELDS; i++, mask >>= 1) {
+        while (!(mask & 0xff)) { /* a byte of fields at a time */
+            mask >>= 8;
+            i += 8;
+        }
+        if (!(mask & 1)) continue;
+        pendular_status st = pendular_field_check(&fields[i], base, err);
+        if (st) return st;
+    }
+    return PENDULAR_OK;
+}
+
 /* ------------------------------------------------------------- the reader */
 
 /* home_of: the struct of in that holds f. */

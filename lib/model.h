@@ -15,6 +15,8 @@
 #ifndef PENDULAR_MODEL_H
 #define PENDULAR_MODEL_H
 
+#include <stdint.h>
+
 #include "pendular.h"
 
 typedef struct pendular_model_type {
@@ -70,6 +72,11 @@ pendular_status pendular_fail(pendular_error *err, pendular_status status,
  * bounds under their own names). */
 pendular_status pendular_field_check_value(const pendular_field *f, const char *name, double v,
                                            pendular_error *err);
+
+/* pendular_field_check_mask: pendular_field_check (pendular.h) of every
+ * field i of the table whose bit i is set in mask, against the struct at
+ * base (all of one home), in table order; returns the first failure. */
+pendular_status pendular_field_check_mask(uint64_t mask, const void *base, pendular_error *err);
 
 /* pendular_stopped: 1 if options o (may be NULL) say the computation must
  * stop now (its deadline passed, or its interrupt says so); else 0. */

@@ -8,6 +8,8 @@
  */
 #include <math.h>
 #include <stdarg.h>
+#include <stdatomic.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -98,21 +100,34 @@ pendular_options pendular_options_default(void)
     return o;
 }
 
+/* home_mask: bit i set for the i-th field of the table that lives in home
+ * and that endpoint (PENDULAR_FOR_FORCE or _CURVE) reads (fields the library
+ * alone reads always; aliases never: the readers' business, the struct holds
+ * their targets).  Computed once per (home, endpoint) and kept in an atomic
+ * (any thread may be first; all compute the same mask), so a solve does not
+ * walk the whole table. */
+static uint64_t home_mask(pendular_field_home home, unsigned endpoint)
+{
+    static _Atomic uint64_t cache[4][3]; /* [home][endpoint]; 0: not yet */
+    _Atomic uint64_t *c = &cache[home & 3][endpoint & 1 ? 1 : endpoint & 2 ? 2 : 0];
+    uint64_t m = atomic_load_explicit(c, memory_order_relaxed);
+    if (m) return m;
+    for (size_t i = 0; i < pendular_field_count(); i++) {
+        const pendular_field *f = pendular_field_at(i);
+        if (f->home == home && !f->alias[0] && (!f->endpoints || (f->endpoints & endpoint)))
+            m |= (uint64_t)1 << i;
+    }
+    atomic_store_explicit(c, m, memory_order_relaxed);
+    return m;
+}
+
 /* check_home: every field of the table that lives in home (pendular_case,
- * _options or _range at base) and that endpoint reads (fields the library
- * alone reads are always checked), in table order.  Aliases are the
- * readers' business: the struct holds their targets. */
+ * _options or _range at base) and that endpoint reads (home_mask), in table
+ * order. */
 static pendular_status check_home(pendular_field_home home, const void *base, unsigned endpoint,
                                   pendular_error *err)
 {
-    for (size_t i = 0; i < pendular_field_count(); i++) {
-        const pendular_field *f = pendular_field_at(i);
-        if (f->home != home || f->alias[0] || (f->endpoints && !(f->endpoints & endpoint)))
-            continue;
-        pendular_status st = pendular_field_check(f, base, err);
-        if (st) return st;
-    }
-    return PENDULAR_OK;
+    return pendular_field_check_mask(home_mask(home, endpoint), base, err);
 }
 
 /* check_options: o (NULL: defaults) against the table. */
@@ -141,7 +156,13 @@ static pendular_status check_derived(pendular_error *err, const char *field, con
  * bounds): the normalised angles are checked against it. */
 static const pendular_field *angle_field(void)
 {
-    return pendular_field_find("contact_angle_a", 15);
+    static _Atomic(const pendular_field *) f; /* found once, as home_mask */
+    const pendular_field *p = atomic_load_explicit(&f, memory_order_relaxed);
+    if (!p) {
+        p = pendular_field_find("contact_angle_a", 15);
+        atomic_store_explicit(&f, p, memory_order_relaxed);
+    }
+    return p;
 }
 
 /* pendular_validate_normalised: see pendular.h. */
@@ -248,7 +269,6 @@ double pendular_lian_distance(const pendular_ncase *nc)
 static pendular_status rupture_unchecked(const pendular_ncase *nc, const pendular_options *e,
                                          double *d_rup, pendular_error *err)
 {
-    const pendular_model_type *m = pendular_model_find(e->model);
     *d_rup = 0.0;
     if (strcmp(e->rupture, "lian") == 0) {
         *d_rup = pendular_lian_distance(nc);
@@ -263,6 +283,7 @@ static pendular_status rupture_unchecked(const pendular_ncase *nc, const pendula
         *d_rup = (1.0 + 0.5 * tmean) * (c + 0.1 * c * c) * R;
         return PENDULAR_OK;
     }
+    const pendular_model_type *m = pendular_model_find(e->model);
     if (m->limit == NULL)
         return pendular_fail(err, PENDULAR_ENOTSUP, "rupture",
                              "model \"%s\" has no rupture limit of its own; use rupture \"lian\"",
@@ -330,18 +351,32 @@ static pendular_status solve_known_rupture(const pendular_ncase *nc, const pendu
     return st;
 }
 
+/* solve_valid: pendular_solve of an nc and o already validated. */
+static pendular_status solve_valid(const pendular_ncase *nc, const pendular_options *o,
+                                   const pendular_nresult *warm, pendular_nresult *out,
+                                   pendular_error *err)
+{
+    double d_rup;
+    pendular_options e = effective(o);
+    pendular_status st = rupture_unchecked(nc, &e, &d_rup, err);
+    if (st) {
+        memset(out, 0, sizeof *out);
+        return st;
+    }
+    return solve_known_rupture(nc, &e, d_rup, warm, out, err);
+}
+
 /* pendular_solve: see pendular.h. */
 pendular_status pendular_solve(const pendular_ncase *nc, const pendular_options *o,
                                const pendular_nresult *warm, pendular_nresult *out,
                                pendular_error *err)
 {
-    double d_rup;
-    memset(out, 0, sizeof *out);
     pendular_status st = pendular_validate_normalised(nc, o, err);
-    if (st) return st;
-    pendular_options e = effective(o);
-    if ((st = rupture_unchecked(nc, &e, &d_rup, err))) return st;
-    return solve_known_rupture(nc, &e, d_rup, warm, out, err);
+    if (st) {
+        memset(out, 0, sizeof *out);
+        return st;
+    }
+    return solve_valid(nc, o, warm, out, err);
 }
 
 /* set_labels: out's static model and criterion names under options o (NULL:
@@ -423,8 +458,9 @@ pendular_status pendular_force(const pendular_case *c, const pendular_options *o
     pendular_nresult nr;
     pendular_status st = validate_physical(c, o, PENDULAR_FOR_FORCE, &err);
     if (st == PENDULAR_OK) {
+        /* valid by construction (the clamps of normalise_unchecked) */
         normalise_unchecked(c, &nc, NULL);
-        st = pendular_solve(&nc, o, NULL, &nr, &err);
+        st = solve_valid(&nc, o, NULL, &nr, &err);
     }
     if (st != PENDULAR_OK) {
         err.status = st;

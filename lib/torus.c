@@ -19,6 +19,8 @@
  */
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 
 #include "model.h"
 #include "roots.h"
@@ -183,14 +185,23 @@ static void seg_GE(double a, double sa, double ca, double *G, double *dG, double
     *dE = (dq + sa) / (2.0 * sa) - *E * ca / sa;
 }
 
+static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, int want_dv,
+                        torus_bridge *b);
+
 /* torus_bridge_at: see torus.h.  Every quantity q carries dq = dq/dpsi when
  * want_dv (the chain of the construction, term by term). */
 int torus_bridge_at(const torus_setup *s, double psi, int want_dv, torus_bridge *b)
 {
+    return bridge_at_cs(s, psi, cos(psi), sin(psi), want_dv, b);
+}
+
+/* bridge_at_cs: torus_bridge_at given c = cos psi and sn = sin psi. */
+static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, int want_dv,
+                        torus_bridge *b)
+{
     if (!(psi > 0.0)) return -1;
     if (!(psi < M_PI)) return 1;
     const double r = s->r, L = s->L;
-    double c = cos(psi), sn = sin(psi);
     double hA = c > 0.0 ? sn * sn / (1.0 + c) : 1.0 - c;
     double mx = c * s->ca - sn * s->sa, my = sn * s->ca + c * s->sa; /* m_A */
     double num = s->ca - r * s->cb - L * mx, den = s->d * (s->d + 2.0 * r) + 2.0 * L * hA;
@@ -281,30 +292,6 @@ int torus_bridge_at(const torus_setup *s, double psi, int want_dv, torus_bridge 
     return 0;
 }
 
-/* The context of bridge_gap. */
-typedef struct {
-    const torus_setup *s;
-    double lnV;
-    torus_bridge *b;
-    int want_dv;
-    double t_last; /* the last t evaluated, whose bridge *b holds */
-} bridge_ctx;
-
-/* bridge_gap: ln V*(e^t) - ln V and its derivative in t, or -HUGE_VAL /
- * +HUGE_VAL where psi = e^t is below / above the family (torus_bridge_at).
- * In t = ln psi the small bridges' V ~ psi^4 is a straight line. */
-static double bridge_gap(double t, double *df, void *ctx)
-{
-    bridge_ctx *c = ctx;
-    double psi = exp(t);
-    int st = torus_bridge_at(c->s, psi, c->want_dv, c->b);
-    c->t_last = st == 0 ? t : HUGE_VAL;
-    *df = 0.0;
-    if (st != 0) return st < 0 ? -HUGE_VAL : HUGE_VAL;
-    *df = psi * c->b->dvolume / c->b->volume;
-    return log(c->b->volume) - c->lnV;
-}
-
 /* thin_gap_psi: a starting filling angle for volume V.  In the thin-gap
  * (Derjaguin) picture the gap at height y is h = d + k y^2, k = (1 + 1/r)/2,
  * and a bridge wetting up to y_c holds pi (d Y + k Y^2 / 2), Y = y_c^2,
@@ -331,33 +318,134 @@ static double thin_gap_psi(const torus_setup *s, double V)
     return yc < 0.5 ? yc * (1.0 + Y * (1.0 / 6.0 + Y * 0.075)) : yc < 0.9 ? asin(yc) : 1.1;
 }
 
-/* torus_bridge_solve: see torus.h. */
+/* log_ratio: ln(q) for q > 0, by the series of ln((1+z)/(1-z)), z = (q-1)/(q+1),
+ * near 1 (where the solve's last steps are: no call of log). */
+static double log_ratio(double q)
+{
+    if (!(fabs(q - 1.0) < 0.02)) return log(q);
+    double z = (q - 1.0) / (q + 1.0), z2 = z * z; /* |z| < 0.0101: z^13/13 < 1e-27 */
+    return 2.0 * z * (1.0 + z2 * (1.0 / 3 + z2 * (1.0 / 5 + z2 * (1.0 / 7 + z2 * (1.0 / 9 + z2 / 11)))));
+}
+
+/* turn_by: (*c, *sn) := cos, sin of psi + h given those of psi, by rotating
+ * through h (|h| < 0.05) with the Taylor series of cos h and sin h (terms
+ * to h^12: the rest below 1e-22). */
+static void turn_by(double h, double *c, double *sn)
+{
+    double h2 = h * h;
+    double ch = 1.0 - h2 / 2 * (1.0 - h2 / 12 * (1.0 - h2 / 30 * (1.0 - h2 / 56 * (1.0 - h2 / 90 * (1.0 - h2 / 132)))));
+    double sh = h * (1.0 - h2 / 6 * (1.0 - h2 / 20 * (1.0 - h2 / 42 * (1.0 - h2 / 72 * (1.0 - h2 / 110)))));
+    double c0 = *c, s0 = *sn;
+    *c = c0 * ch - s0 * sh;
+    *sn = s0 * ch + c0 * sh;
+}
+
+/* torus_bridge_solve: see torus.h.  In t = ln psi the equation is
+ * g(t) = ln V*(psi) - ln V = 0, with g' = n = psi V*'/V* the local exponent
+ * (about 4 for small bridges, V ~ psi^4: g is nearly straight).  The first
+ * step is Newton's; from the second on, the zero of the inverse cubic Hermite
+ * interpolant of the last two points (order 1 + sqrt 3), as lib/roots.c's
+ * pendular_root_newton, whose safeguards this keeps: a step is taken only
+ * strictly inside the bracket [lo, hi] of psi (ends of known sign: below it
+ * V* < V or no bridge, "too small"; above V* > V or engulfed) and at most
+ * half the step before the last, else the bracket is bisected (in t); a step
+ * below tol / 2 ends the search at the current bridge (its error is about
+ * that step).  Written out here rather than through that function so that
+ * cos and sin of psi follow each step by rotation (turn_by) and ln V* by a
+ * series (log_ratio): the last steps call no trigonometric function, exp or
+ * log. */
 pendular_status torus_bridge_solve(const torus_setup *s, double V, double tol, int maxit,
                                    double psi_guess, torus_bridge *b, int *evals,
                                    pendular_error *err)
 {
-    bridge_ctx c = {s, log(V), b, 1, HUGE_VAL};
-    double psi0 = psi_guess > 0.0 ? psi_guess : thin_gap_psi(s, V);
-    pendular_root_opts ro = {tol, 0.0, maxit};
-    pendular_root_result rr;
-    pendular_root_status rs = pendular_root_newton(bridge_gap, &c, log(1e-9), -HUGE_VAL, log(M_PI),
-                                                   HUGE_VAL, log(psi0), &ro, &rr);
-    *evals = rr.evals;
-    if (rs == PENDULAR_ROOT_MAXEVAL)
-        return pendular_fail(err, PENDULAR_EMAXITER, NULL,
-                             "toroidal: volume equation not converged in %d evaluations", maxit);
+    double lo = 1e-9, hi = M_PI; /* the bracket in psi */
+    double glo = -HUGE_VAL, ghi = HUGE_VAL; /* g there */
+    double psi = psi_guess > 0.0 ? psi_guess : thin_gap_psi(s, V);
+    if (!(psi > lo && psi < hi)) psi = sqrt(lo * hi);
+    double c = cos(psi), sn = sin(psi);
+    double step = log(hi / lo), step_old = step; /* the last two moves in t */
+    double gp = 0.0, np = 0.0;                   /* the previous smooth point */
+    int n = 0, have_prev = 0;
+    double g;
+    for (;;) {
+        int st = bridge_at_cs(s, psi, c, sn, 1, b);
+        double dg = 0.0;
+        n++;
+        int smooth = 0;
+        if (st == 0) {
+            g = log_ratio(b->volume / V);
+            dg = psi * b->dvolume / b->volume;
+            smooth = isfinite(dg) && dg != 0.0;
+        } else {
+            g = st < 0 ? -HUGE_VAL : HUGE_VAL;
+        }
+        if (g < 0.0) { lo = psi; glo = g; } else { hi = psi; ghi = g; }
+        if (g == 0.0) break;
+        if (hi - lo <= tol * hi) { /* the bracket closed: at its better end */
+            double best = fabs(glo) < fabs(ghi) ? lo : hi;
+            g = best == lo ? glo : ghi;
+            if (best != psi && isfinite(g) && bridge_at_cs(s, best, cos(best), sin(best), 0, b) != 0)
+                g = HUGE_VAL;
+            break;
+        }
+        if (n >= maxit) {
+            *evals = n;
+            return pendular_fail(err, PENDULAR_EMAXITER, NULL,
+                                 "toroidal: volume equation not converged in %d evaluations", maxit);
+        }
+        /* the move in t from this point: Newton's, or the Hermite zero (the
+           previous point lies at -step) */
+        double dt = 0.0, next = 0.0;
+        int bisect = 1;
+        if (smooth) {
+            dt = -g / dg;
+            if (have_prev && g != gp) {
+                double h = g - gp, u = -gp / h, u2 = u * u, u3 = u2 * u;
+                double xh = -(2.0 * u3 - 3.0 * u2 + 1.0) * step + (u3 - 2.0 * u2 + u) * h / np +
+                            (u3 - u2) * h / dg;
+                if (isfinite(xh) && fabs(xh) <= 2.0 * fabs(dt)) dt = xh;
+            }
+            if (fabs(dt) <= 0.5 * fabs(step_old)) {
+                /* psi (e^dt - 1), by its series for a small dt */
+                double e1 = fabs(dt) < 1e-2 ? dt * (1.0 + dt / 2 * (1.0 + dt / 3 * (1.0 + dt / 4 *
+                                              (1.0 + dt / 5 * (1.0 + dt / 6)))))
+                                            : expm1(dt);
+                next = psi + psi * e1;
+                if (fabs(dt) <= 0.5 * tol && next >= lo && next <= hi) break; /* within dt of the root */
+                if (next > lo && next < hi) {
+                    bisect = 0;
+                    if (fabs(psi * e1) < 0.05) {
+                        turn_by(psi * e1, &c, &sn);
+                    } else {
+                        c = cos(next);
+                        sn = sin(next);
+                    }
+                }
+            }
+            gp = g;
+            np = dg;
+        }
+        have_prev = smooth;
+        step_old = step;
+        if (bisect) {
+            next = sqrt(lo * hi); /* the middle of the bracket in t */
+            dt = log(next / psi);
+            c = cos(next);
+            sn = sin(next);
+        }
+        step = dt;
+        psi = next;
+    }
+    *evals = n;
     /* the bracket closed on an end of the family, not on a root */
-    if (rs != PENDULAR_ROOT_OK || !(fabs(rr.fx) < fmax(1e-9, 100.0 * tol))) {
-        if (rr.fx < 0.0)
+    if (!(fabs(g) < fmax(1e-9, 100.0 * tol))) {
+        if (g < 0.0)
             return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
                                  "the volume is too large: the liquid would engulf a sphere");
         return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
                              "the volume is too small for this separation: the bridge's "
                              "meniscus would reach the axis (beyond the existence limit)");
     }
-    if (rr.x != c.t_last && torus_bridge_at(s, exp(rr.x), 0, b) != 0)
-        return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
-                             "no toroidal bridge holds this volume at this separation");
     return PENDULAR_OK;
 }
 
