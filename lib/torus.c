@@ -19,8 +19,6 @@
  */
 #include <float.h>
 #include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
 
 #include "model.h"
 #include "roots.h"
@@ -37,8 +35,13 @@ void torus_family_init(torus_setup *s, const pendular_ncase *nc)
     s->tb = nc->contact_angle_b * PENDULAR_DEG;
     s->ca = cos(s->ta);
     s->sa = sin(s->ta);
-    s->cb = cos(s->tb);
-    s->sb = sin(s->tb);
+    if (s->tb == s->ta) { /* the common case of one angle: the same bits */
+        s->cb = s->ca;
+        s->sb = s->sa;
+    } else {
+        s->cb = cos(s->tb);
+        s->sb = sin(s->tb);
+    }
 }
 
 /* torus_setup_init: see torus.h. */
@@ -186,18 +189,41 @@ static void seg_GE(double a, double sa, double ca, double *G, double *dG, double
 }
 
 static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, int want_dv,
-                        torus_bridge *b);
+                        const torus_bridge *prev, torus_bridge *b);
 
 /* torus_bridge_at: see torus.h.  Every quantity q carries dq = dq/dpsi when
  * want_dv (the chain of the construction, term by term). */
 int torus_bridge_at(const torus_setup *s, double psi, int want_dv, torus_bridge *b)
 {
-    return bridge_at_cs(s, psi, cos(psi), sin(psi), want_dv, b);
+    return bridge_at_cs(s, psi, cos(psi), sin(psi), want_dv, NULL, b);
 }
 
-/* bridge_at_cs: torus_bridge_at given c = cos psi and sn = sin psi. */
+/* half_turning: atan2(sa, ca); or, given the bridge prev of a nearby psi
+ * (its half0, chalf, shalf), prev's angle plus the small angle between the
+ * two directions, by the series of atan (no call of atan2 for the last
+ * steps of a solve). */
+static double half_turning(const torus_bridge *prev, double sa, double ca)
+{
+    if (prev) {
+        double sd = sa * prev->chalf - ca * prev->shalf, cd = ca * prev->chalf + sa * prev->shalf;
+        if (cd > 0.0 && fabs(sd) < 0.05 * cd) {
+            double x = sd / cd, x2 = x * x; /* |x| < 0.05: x^17/17 < 1e-23 */
+            double d = x * (1.0 - x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 * (1.0 / 9 -
+                       x2 * (1.0 / 11 - x2 * (1.0 / 13 - x2 / 15)))))));
+            double al = prev->half0 + d;
+            /* atan2's range (-pi, pi] */
+            if (al > M_PI) al -= 2.0 * M_PI;
+            else if (al <= -M_PI) al += 2.0 * M_PI;
+            return al;
+        }
+    }
+    return atan2(sa, ca);
+}
+
+/* bridge_at_cs: torus_bridge_at given c = cos psi and sn = sin psi, and
+ * optionally prev, the bridge of a nearby psi (NULL: none; may be b). */
 static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, int want_dv,
-                        torus_bridge *b)
+                        const torus_bridge *prev, torus_bridge *b)
 {
     if (!(psi > 0.0)) return -1;
     if (!(psi < M_PI)) return 1;
@@ -219,7 +245,10 @@ static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, i
     double c2 = dx * dx + dy * dy, ch = sqrt(c2);
     /* half-turning: the angle from the tangent at A, (my, -mx), to the chord */
     double ca_ = (my * dx - mx * dy) / ch, sa_ = (my * dy + mx * dx) / ch;
-    double al = atan2(sa_, ca_);
+    double al = half_turning(prev, sa_, ca_);
+    b->half0 = al;
+    b->chalf = ca_;
+    b->shalf = sa_;
     /* a meridian turning past -360 deg (convex) or +360 (concave) wraps the
        half-turning: keep it continuous, with the sign of kappa */
     if (k < 0.0 && al > 0.0) al -= M_PI;
@@ -367,8 +396,9 @@ pendular_status torus_bridge_solve(const torus_setup *s, double V, double tol, i
     double gp = 0.0, np = 0.0;                   /* the previous smooth point */
     int n = 0, have_prev = 0;
     double g;
+    int turned = 0; /* how many of the last points followed by rotation */
     for (;;) {
-        int st = bridge_at_cs(s, psi, c, sn, 1, b);
+        int st = bridge_at_cs(s, psi, c, sn, 1, turned ? b : NULL, b);
         double dg = 0.0;
         n++;
         int smooth = 0;
@@ -384,7 +414,7 @@ pendular_status torus_bridge_solve(const torus_setup *s, double V, double tol, i
         if (hi - lo <= tol * hi) { /* the bracket closed: at its better end */
             double best = fabs(glo) < fabs(ghi) ? lo : hi;
             g = best == lo ? glo : ghi;
-            if (best != psi && isfinite(g) && bridge_at_cs(s, best, cos(best), sin(best), 0, b) != 0)
+            if (best != psi && isfinite(g) && bridge_at_cs(s, best, cos(best), sin(best), 0, NULL, b) != 0)
                 g = HUGE_VAL;
             break;
         }
@@ -414,11 +444,16 @@ pendular_status torus_bridge_solve(const torus_setup *s, double V, double tol, i
                 if (fabs(dt) <= 0.5 * tol && next >= lo && next <= hi) break; /* within dt of the root */
                 if (next > lo && next < hi) {
                     bisect = 0;
-                    if (fabs(psi * e1) < 0.05) {
+                    /* at most two rotations in a row: their rounding errors
+                       add up, and where V* cancels (convex, hydrophobic)
+                       that shows in the root */
+                    if (fabs(psi * e1) < 0.05 && turned < 2) {
                         turn_by(psi * e1, &c, &sn);
+                        turned++;
                     } else {
                         c = cos(next);
                         sn = sin(next);
+                        turned = 0;
                     }
                 }
             }
@@ -432,6 +467,7 @@ pendular_status torus_bridge_solve(const torus_setup *s, double V, double tol, i
             dt = log(next / psi);
             c = cos(next);
             sn = sin(next);
+            turned = 0;
         }
         step = dt;
         psi = next;
@@ -466,33 +502,54 @@ void torus_force_section(const torus_setup *s, const torus_bridge *b, pendular_n
     double beta = b->psi + s->ta, sb = b->sba, cb = b->cba;
     double yA = b->spsi, yB = r * b->schi;
     /* arc length S of the bridge: turn / kappa, or the chord when flat */
-    double dx = s->d + b->hA + b->hB, dy = yB - yA, ch = sqrt(dx * dx + dy * dy);
-    double S = ch / sinc(0.5 * turn);
-    double se; /* the section's arc length from A */
+    double dx = s->d + b->hA + b->hB, dy = yB - yA;
+    double se, half, sh, chh; /* the section's arc length from A; h = kappa se / 2 */
     if (kappa > 0.0) {
-        double s0 = (0.5 * M_PI - beta) / kappa;
-        if (s0 < 0.0 && (2.5 * M_PI - beta) / kappa <= S) s0 = (2.5 * M_PI - beta) / kappa;
-        se = fmin(fmax(s0, 0.0), S);
-    } else if (kappa < 0.0) {
-        /* the belly, or a point that moves from the nearer contact line
-           (belly at it) to the far one as the belly recedes: se = S (S/s0)^2
-           ahead of B, mirrored behind A (quadratic in kappa as kappa -> 0-,
-           where the concave rule's section is fixed: F* is smooth there) */
-        double s0 = (0.5 * M_PI - beta) / kappa;
-        if (s0 > S) {
-            double q = S / s0;
-            se = S * q * q;
-        } else if (s0 < 0.0) {
-            double q = S / (S - s0);
-            se = S * (1.0 - q * q);
+        /* in angles: the gorge turned p0 = kappa s0 from A lies on the
+           bridge when 0 < p0 < turn; then cos 2h = sin beta, sin 2h = cos
+           beta give h without a trigonometric call (cos h >= 0.3 here) */
+        double p0 = 0.5 * M_PI - beta;
+        if (p0 < 0.0 && 2.5 * M_PI - beta <= turn) p0 = 2.5 * M_PI - beta;
+        if (p0 <= 0.0) {
+            se = half = sh = 0.0;
+            chh = 1.0;
+        } else if (p0 < turn && sb > -0.8) {
+            se = p0 / kappa;
+            half = 0.5 * p0;
+            chh = sqrt(0.5 * (1.0 + sb));
+            sh = 0.5 * cb / chh;
         } else {
-            se = s0;
+            double S = sqrt(dx * dx + dy * dy) / sinc(0.5 * turn);
+            se = fmin(p0 / kappa, S);
+            half = 0.5 * kappa * se;
+            sh = sin(half);
+            chh = cos(half);
         }
     } else {
-        se = beta > 0.5 * M_PI ? 0.0 : S; /* the narrower end of the cone */
+        double S = sqrt(dx * dx + dy * dy) / sinc(0.5 * turn);
+        if (kappa < 0.0) {
+            /* the belly, or a point that moves from the nearer contact line
+               (belly at it) to the far one as the belly recedes: se = S (S/s0)^2
+               ahead of B, mirrored behind A (quadratic in kappa as kappa -> 0-,
+               where the concave rule's section is fixed: F* is smooth there) */
+            double s0 = (0.5 * M_PI - beta) / kappa;
+            if (s0 > S) {
+                double q = S / s0;
+                se = S * q * q;
+            } else if (s0 < 0.0) {
+                double q = S / (S - s0);
+                se = S * (1.0 - q * q);
+            } else {
+                se = s0;
+            }
+        } else {
+            se = beta > 0.5 * M_PI ? 0.0 : S; /* the narrower end of the cone */
+        }
+        /* cos(beta + h), sin(beta + 2h) with h = kappa se / 2 by rotating m_A */
+        half = 0.5 * kappa * se;
+        sh = sin(half);
+        chh = cos(half);
     }
-    /* cos(beta + h), sin(beta + 2h) with h = kappa se / 2 by rotating m_A */
-    double half = 0.5 * kappa * se, sh = sin(half), chh = cos(half);
     double c1 = cb * chh - sb * sh, s1 = sb * chh + cb * sh; /* beta + h */
     double sphi = s1 * chh + c1 * sh;                        /* sin(beta + 2h) */
     double y = yA - se * (fabs(half) < 1e-4 ? 1.0 - half * half / 6.0 : sh / half) * c1;
