@@ -275,7 +275,7 @@ paths:
     post:
       operationId: curve
       summary: Force against separation
-      description: "The same case fields as /force without separation, plus the range. Each point is warm-started from the previous one. With Accept: text/csv the points come as CSV (header row separation,force,force_normalised,ruptured,status; a failed point has empty forces)."
+      description: "The same case fields as /force without separation, plus the range. Each point is warm-started from the previous one. With Accept: text/csv the points come as CSV (header row separation,force,force_normalised,ruptured,status; a failed point has empty forces; under model auto two more columns, model and error_bound, the choice per point). Motion \"cycle\" answers a CycleResponse (its CSV: a first column branch, approach rows then retract rows; the work of rupture is in the JSON only)."
       requestBody:
         required: true
         content:
@@ -313,7 +313,11 @@ paths:
           content:
             application/json:
               schema:
-                "$ref": "#/components/schemas/CurveResponse"
+                oneOf:
+                  -
+                    "$ref": "#/components/schemas/CurveResponse"
+                  -
+                    "$ref": "#/components/schemas/CycleResponse"
               examples:
                 curve_basic:
                   summary: Five points from contact to the rupture distance
@@ -876,8 +880,9 @@ components:
             - none
             - approach
             - retract
+            - cycle
           default: none
-          description: "How the pair moves (hysteresis): \"approach\" solves with the contact angles (advancing), \"retract\" with the receding ones; \"none\" (default): static, the contact angles. With \"approach\" or \"retract\" the response lists the effect \"hysteresis\"."
+          description: "How the pair moves (hysteresis): \"approach\" solves with the contact angles (advancing), \"retract\" with the receding ones; \"none\" (default): static, the contact angles. With \"approach\" or \"retract\" the response lists the effect \"hysteresis\". \"cycle\" is for /curve only (here: 400 invalid_input naming motion)."
         viscosity:
           type: number
           description: "Liquid viscosity, Pa s, in [0, 1e6]. > 0 adds the normal viscous force of the bridge (Pitois, Moucheront & Chateau 2000) as force_viscous and force_total, and the effect \"viscous\". Not in the cache key: the capillary part of a request that differs only in viscosity or velocity is a cache hit."
@@ -1034,8 +1039,16 @@ components:
             - none
             - approach
             - retract
+            - cycle
           default: none
-          description: "How the pair moves (hysteresis): \"approach\" solves with the contact angles (advancing), \"retract\" with the receding ones; \"none\" (default): static, the contact angles. With \"approach\" or \"retract\" the response lists the effect \"hysteresis\"."
+          description: "How the pair moves (hysteresis): \"approach\" solves with the contact angles (advancing), \"retract\" with the receding ones; \"none\" (default): static, the contact angles. \"cycle\": both branches and the work of rupture (a CycleResponse: each branch is exactly the curve of that motion; needs a receding angle, else 400 invalid_input naming contact_angle_receding)."
+        bridge:
+          type: string
+          enum:
+            - at_contact
+            - exists
+          default: at_contact
+          description: "Read by motion \"cycle\" only: \"at_contact\" (default), the approach's bridge forms when the spheres touch, so every approach point at a separation > 0 is not_formed with force 0; \"exists\": the bridge is there all along (e.g. left from an earlier retraction) and the approach is the whole curve of the contact angles."
       required:
         - radius_a
         - radius_b
@@ -1269,13 +1282,71 @@ components:
             - no_bridge
             - not_converged
             - bad_function
-          description: "A point the model cannot solve does not fail the request: it carries its error code and null forces."
+            - not_supported
+            - not_formed
+          description: "A point the model cannot solve does not fail the request: it carries its error code and null forces. not_formed: a cycle's approach point before contact, where the bridge has not formed yet (force 0)."
+        model:
+          type:
+            - string
+            - "null"
+          description: "Model \"auto\" only: the model chosen for this point, as /force chooses for that separation (\"auto\" where none is known to reach max_error; null for a not_formed point)."
+        error_bound:
+          type:
+            - number
+            - "null"
+          description: "Model \"auto\" only: that model's relative error bound in F at this point (null where none is established)."
       required:
         - separation
         - force
         - force_normalised
         - ruptured
         - status
+    CycleResponse:
+      type: object
+      description: "POST /curve with motion \"cycle\": the pair brought into contact and pulled apart again."
+      properties:
+        motion:
+          type: string
+          enum:
+            - cycle
+        bridge:
+          type: string
+          enum:
+            - at_contact
+            - exists
+        approach:
+          description: "The approach branch: the curve of motion approach (the contact angles, advancing) over the request's range, points in increasing separation (travelled from the last to the first); with bridge at_contact every point at a separation > 0 is not_formed. The object of a plain /curve reply (CurveResponse) without cached."
+          type: object
+        retract:
+          description: "The retraction branch: exactly the curve of motion retract (the receding angles) over the request's range: the object of that plain /curve reply (CurveResponse) without cached."
+          type: object
+        work_of_rupture:
+          type: number
+          description: "Integral of F dd over the retraction from contact to its rupture distance, J: Simpson's rule on 1001 linear points of its own (independent of the range shown). Absent when it cannot be computed (then work_error says why)."
+        work_error:
+          description: "Why work_of_rupture is absent, e.g. a point of the retraction without a bridge before the criterion's rupture distance (the model's bridge breaks earlier: try rupture \"model\")."
+          allOf:
+            -
+              "$ref": "#/components/schemas/Error/properties/error"
+        effects:
+          type: array
+          items:
+            type: string
+            enum:
+              - capillary
+              - wetting
+              - hysteresis
+              - rupture
+        cached:
+          type: boolean
+          description: "true if all three curves (the branches and the work's) came from the cache."
+      required:
+        - motion
+        - bridge
+        - approach
+        - retract
+        - effects
+        - cached
     Health:
       type: object
       properties:

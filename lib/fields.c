@@ -28,7 +28,12 @@ static const char *rupture_choice(size_t i)
 }
 static const char *motion_choice(size_t i)
 {
-    static const char *const v[] = {"none", "approach", "retract"}; /* = pendular_motion */
+    static const char *const v[] = {"none", "approach", "retract", "cycle"}; /* = pendular_motion */
+    return i < sizeof v / sizeof v[0] ? v[i] : NULL;
+}
+static const char *bridge_choice(size_t i)
+{
+    static const char *const v[] = {"at_contact", "exists"}; /* = pendular_bridge */
     return i < sizeof v / sizeof v[0] ? v[i] : NULL;
 }
 static const char *spacing_choice(size_t i)
@@ -88,7 +93,12 @@ static const pendular_field fields[] = {
         0.0, 90.0, -1.0, "Receding contact angle on sphere b; -1 or omitted: its contact angle."),
     {"motion", "", PENDULAR_ENUM, PENDULAR_IN_DYNAMICS, offsetof(pendular_dynamics, motion), FC,
      NORM | PENDULAR_F_INDEX, 0, 0, 0, motion_choice, {NULL, NULL},
-     "How the pair moves: approach uses the contact angles, retract the receding ones."},
+     "How the pair moves: approach uses the contact angles, retract the receding ones; "
+     "cycle (curves): both branches and the work of rupture."},
+    {"bridge", "", PENDULAR_ENUM, PENDULAR_IN_DYNAMICS, offsetof(pendular_dynamics, bridge),
+     PENDULAR_FOR_CURVE, PENDULAR_F_INDEX, 0, 0, 0, bridge_choice, {NULL, NULL},
+     "Motion cycle only: at_contact (default), the approach's bridge forms at contact (no force "
+     "before); exists: it is there all along."},
     DYN("viscosity", "Pa s", viscosity, PENDULAR_FOR_FORCE, 0, 0.0, 1e6, 0.0,
         "Liquid viscosity; > 0 adds the viscous force (not in the cache key)."),
     DYN("relative_velocity", "m/s", relative_velocity, PENDULAR_FOR_FORCE, 0, -1e6, 1e6, 0.0,
@@ -514,5 +524,5 @@ pendular_status pendular_input_finish(pendular_input *in, pendular_error *err)
                                  : pendular_field_check(f, home_of(in, f), err);
         if (st) return st;
     }
-    return PENDULAR_OK;
+    return pendular_motion_check(&in->d, in->endpoint, err);
 }

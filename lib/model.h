@@ -78,6 +78,14 @@ pendular_status pendular_field_check_value(const pendular_field *f, const char *
  * base (all of one home), in table order; returns the first failure. */
 pendular_status pendular_field_check_mask(uint64_t mask, const void *base, pendular_error *err);
 
+/* pendular_motion_check: the motion's rules beyond the field table
+ * (hysteresis.c): CYCLE needs a receding angle (error names
+ * "contact_angle_receding") and is no force's (endpoint
+ * PENDULAR_FOR_FORCE; "motion"); bridge is a pendular_bridge ("bridge").
+ * endpoint 0: the rules of any endpoint. */
+pendular_status pendular_motion_check(const pendular_dynamics *d, unsigned endpoint,
+                                      pendular_error *err);
+
 /* pendular_stopped: 1 if options o (may be NULL) say the computation must
  * stop now (its deadline passed, or its interrupt says so); else 0. */
 int pendular_stopped(const pendular_options *o);

@@ -493,7 +493,9 @@ pendular_case pendular_moving_case(const pendular_case *c, const pendular_dynami
 /* pendular_validate_dynamics: see pendular.h. */
 pendular_status pendular_validate_dynamics(const pendular_dynamics *d, pendular_error *err)
 {
-    return d ? check_home(PENDULAR_IN_DYNAMICS, d, PENDULAR_FOR_FORCE, err) : PENDULAR_OK;
+    if (!d) return PENDULAR_OK;
+    pendular_status st = check_home(PENDULAR_IN_DYNAMICS, d, PENDULAR_FOR_FORCE, err);
+    return st ? st : pendular_motion_check(d, 0, err);
 }
 
 /* pendular_apply_effects: see pendular.h. */
@@ -529,7 +531,9 @@ pendular_status pendular_force_moving(const pendular_case *c, const pendular_dyn
                                       const pendular_options *o, pendular_result *out)
 {
     pendular_error err = {PENDULAR_OK, NULL, "", NULL};
-    if (pendular_validate_dynamics(d, &err) != PENDULAR_OK) return fail_result(out, o, &err);
+    if (pendular_validate_dynamics(d, &err) != PENDULAR_OK ||
+        (d && pendular_motion_check(d, PENDULAR_FOR_FORCE, &err) != PENDULAR_OK))
+        return fail_result(out, o, &err);
     pendular_case m = pendular_moving_case(c, d);
     if (pendular_force(&m, o, out) == PENDULAR_OK) pendular_apply_effects(c, d, out);
     return out->status;
@@ -697,27 +701,41 @@ pendular_status pendular_normalise_curve(const pendular_case *c, const pendular_
     return PENDULAR_OK;
 }
 
+/* is_auto: 1 if options o ask for model "auto". */
+static int is_auto(const pendular_options *o)
+{
+    return o && o->model && strcmp(o->model, "auto") == 0;
+}
+
 /* rescale_point: the physical point of a normalised one (R = R_max, fscale
- * = pi R_max sigma). */
-static void rescale_point(double R, double fscale, const pendular_npoint *np, pendular_point *p)
+ * = pi R_max sigma) of the curve of nc under o: under model "auto" with the
+ * model pendular_rescale names for nc at the point's separation. */
+static void rescale_point(double R, double fscale, const pendular_npoint *np,
+                          const pendular_ncase *nc, const pendular_options *o, pendular_point *p)
 {
     p->separation = np->separation * R;
     p->force = np->force * fscale;
     p->force_normalised = np->force;
     p->ruptured = np->ruptured;
     p->status = np->status;
+    p->model = NULL;
+    p->error_bound = -1.0;
+    p->not_formed = 0;
+    if (!is_auto(o)) return;
+    pendular_ncase at = *nc;
+    at.separation = np->separation;
+    const char *chosen = pendular_answer(&at, o, &p->error_bound, NULL);
+    p->model = chosen ? pendular_model_find(chosen)->name : "auto";
 }
 
-/* pendular_rescale_curve: see pendular.h. */
-void pendular_rescale_curve(const pendular_case *c, const pendular_ncase *nc,
-                            const pendular_options *o, const pendular_npoint *np, size_t n,
-                            double d_rup, pendular_point *pts, pendular_curve_info *info)
+/* curve_info: *info of the curve of c (nc normalised) under o, d_rup its
+ * normalised rupture distance. */
+static void curve_info(const pendular_case *c, const pendular_ncase *nc, const pendular_options *o,
+                       double d_rup, pendular_curve_info *info)
 {
-    double R = fmax(c->radius_a, c->radius_b), fscale = M_PI * R * c->surface_tension;
-    for (size_t i = 0; i < n; i++) rescale_point(R, fscale, &np[i], &pts[i]);
     pendular_result labels;
     set_labels(&labels, o);
-    info->rupture_distance = d_rup * R;
+    info->rupture_distance = d_rup * fmax(c->radius_a, c->radius_b);
     info->rupture_distance_normalised = d_rup;
     info->normalised = *nc;
     info->normalised.separation = 0.0;
@@ -726,10 +744,23 @@ void pendular_rescale_curve(const pendular_case *c, const pendular_ncase *nc,
     info->rupture_criterion = labels.rupture_criterion;
 }
 
-/* The physical sink's context: the output array and the scales. */
+/* pendular_rescale_curve: see pendular.h. */
+void pendular_rescale_curve(const pendular_case *c, const pendular_ncase *nc,
+                            const pendular_options *o, const pendular_npoint *np, size_t n,
+                            double d_rup, pendular_point *pts, pendular_curve_info *info)
+{
+    double R = fmax(c->radius_a, c->radius_b), fscale = M_PI * R * c->surface_tension;
+    for (size_t i = 0; i < n; i++) rescale_point(R, fscale, &np[i], nc, o, &pts[i]);
+    curve_info(c, nc, o, d_rup, info);
+}
+
+/* The physical sink's context: the output array, the scales, the curve's
+ * normalised case and options. */
 typedef struct {
     pendular_point *pts;
     double R, fscale;
+    const pendular_ncase *nc;
+    const pendular_options *o;
 } point_ctx;
 
 /* point_sink: store a point, rescaled to SI, into a pendular_point array. */
@@ -738,7 +769,19 @@ static void point_sink(void *ctx, size_t i, double d, const pendular_nresult *r,
 {
     point_ctx *pc = ctx;
     pendular_npoint np = {d, r->force, r->ruptured, st};
-    rescale_point(pc->R, pc->fscale, &np, pc->pts + i);
+    rescale_point(pc->R, pc->fscale, &np, pc->nc, pc->o, pc->pts + i);
+}
+
+/* physical_curve: curve_core of nc (the normalised c) into the physical
+ * points pts. */
+static pendular_status physical_curve(const pendular_case *c, const pendular_ncase *nc,
+                                      const pendular_options *o, double d_min, double d_max,
+                                      size_t n, pendular_spacing spacing, pendular_point *pts,
+                                      double *d_rup, pendular_error *err)
+{
+    point_ctx pc = {pts, fmax(c->radius_a, c->radius_b), 0.0, nc, o};
+    pc.fscale = M_PI * pc.R * c->surface_tension;
+    return curve_core(nc, o, d_min, d_max, n, spacing, d_rup, err, point_sink, &pc);
 }
 
 /* pendular_curve: see pendular.h. */
@@ -754,9 +797,27 @@ pendular_status pendular_curve(const pendular_case *c, const pendular_options *o
     *rupture_distance = 0.0;
     pendular_status st = pendular_normalise_curve(c, o, &rg, &nc, &d_min, &d_max, &swapped, err);
     if (st) return st;
-    point_ctx pc = {pts, fmax(c->radius_a, c->radius_b), 0.0};
-    pc.fscale = M_PI * pc.R * c->surface_tension;
-    st = curve_core(&nc, o, d_min, d_max, n, spacing, &d_rup, err, point_sink, &pc);
-    *rupture_distance = d_rup * pc.R;
+    st = physical_curve(c, &nc, o, d_min, d_max, n, spacing, pts, &d_rup, err);
+    *rupture_distance = d_rup * fmax(c->radius_a, c->radius_b);
+    return st;
+}
+
+/* pendular_curve_input: see pendular.h. */
+pendular_status pendular_curve_input(const pendular_input *in, pendular_point *pts,
+                                     pendular_curve_info *info, pendular_error *err)
+{
+    pendular_ncase nc;
+    double d_min, d_max, d_rup = 0.0;
+    int swapped;
+    memset(info, 0, sizeof *info);
+    if (in->d.motion == PENDULAR_MOTION_CYCLE)
+        return pendular_fail(err, PENDULAR_EINVAL, "motion",
+                             "motion \"cycle\" has two branches: pendular_curve_cycle draws them");
+    pendular_status st = pendular_canonical(in, &nc, &d_min, &d_max, &swapped, err);
+    if (st) return st;
+    size_t n = (size_t)in->range.points;
+    st = physical_curve(&in->c, &nc, &in->o, d_min, d_max, n,
+                        (pendular_spacing)in->range.spacing, pts, &d_rup, err);
+    curve_info(&in->c, &nc, &in->o, d_rup, info);
     return st;
 }

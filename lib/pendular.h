@@ -115,12 +115,20 @@ typedef struct {
 /* How the pair moves: the contact angle a bridge meets the spheres at
  * (hysteresis).  APPROACH (and NONE) use the case's contact_angle_a/_b, the
  * advancing angles; RETRACT uses the receding angles of pendular_dynamics
- * (each one -1: that sphere's advancing angle). */
+ * (each one -1: that sphere's advancing angle).  CYCLE, for curves only
+ * (pendular_curve_cycle), is both branches: it needs a receding angle. */
 typedef enum {
     PENDULAR_MOTION_NONE = 0,
     PENDULAR_MOTION_APPROACH = 1,
-    PENDULAR_MOTION_RETRACT = 2
+    PENDULAR_MOTION_RETRACT = 2,
+    PENDULAR_MOTION_CYCLE = 3
 } pendular_motion;
+
+/* When the bridge of a cycle's approach exists (pendular_dynamics.bridge):
+ * AT_CONTACT (default) it forms when the spheres touch, so the approach
+ * has no bridge (force 0) at any separation > 0; EXISTS: it is already
+ * there (e.g. left from an earlier retraction), the whole approach curve. */
+typedef enum { PENDULAR_BRIDGE_AT_CONTACT = 0, PENDULAR_BRIDGE_EXISTS = 1 } pendular_bridge;
 
 /* The inputs of the effects beyond the static bridge (pendular_force_moving).
  * pendular_dynamics_default() computes none of them. */
@@ -131,9 +139,11 @@ typedef struct {
     double viscosity;                /* Pa s; 0: no viscous effect */
     double relative_velocity;        /* m/s, > 0 when the gap grows */
     double min_gap;                  /* m, the viscous gap floor; 0: R* / 100 */
+    int bridge;                      /* a pendular_bridge (read by motion CYCLE only) */
 } pendular_dynamics;
 
-/* pendular_dynamics_default: no motion, no receding angles, no viscosity. */
+/* pendular_dynamics_default: no motion, no receding angles, no viscosity,
+ * bridge AT_CONTACT. */
 pendular_dynamics pendular_dynamics_default(void);
 
 /* EFFECTS.  A case names no switches: the effects follow from its inputs,
@@ -519,11 +529,14 @@ pendular_status pendular_force(const pendular_case *c, const pendular_options *o
 void pendular_apply_effects(const pendular_case *c, const pendular_dynamics *d,
                             pendular_result *out);
 
-/* pendular_validate_dynamics: check d against the field table. */
+/* pendular_validate_dynamics: check d against the field table, and the
+ * motion's own rules: CYCLE needs a receding angle (the error names
+ * "contact_angle_receding"); bridge is AT_CONTACT or EXISTS ("bridge"). */
 pendular_status pendular_validate_dynamics(const pendular_dynamics *d, pendular_error *err);
 
 /* pendular_force_moving: pendular_force with the effects of d (NULL: none):
- * validates d, solves the moving case, applies the effects. */
+ * validates d, solves the moving case, applies the effects.  Motion CYCLE
+ * is a curve's: PENDULAR_EINVAL naming "motion". */
 pendular_status pendular_force_moving(const pendular_case *c, const pendular_dynamics *d,
                                       const pendular_options *o, pendular_result *out);
 
@@ -615,6 +628,13 @@ typedef struct {
     double force_normalised; /* F* */
     int ruptured;
     pendular_status status;
+    const char *model;       /* model "auto" only (else NULL): the model that
+                                answers this point, chosen per point as
+                                pendular_force does ("auto" where none is
+                                known to reach max_error) */
+    double error_bound;      /* with model: its bound here, -1 if none */
+    int not_formed;          /* a cycle's approach: 1 where its bridge has
+                                not formed yet (force 0) */
 } pendular_point;
 
 /* pendular_validate_range: check a physical curve range against the field
@@ -660,12 +680,88 @@ typedef struct {
     const char *model, *rupture_criterion; /* static names */
 } pendular_curve_info;
 
+/* pendular_curve_input: the curve of a read request in (endpoint
+ * PENDULAR_FOR_CURVE): its canonical form (pendular_canonical: the angles
+ * of its motion, rounded as a cache key is), solved and rescaled into pts
+ * (in->range.points) and *info: what pendulard answers, without a cache.
+ * Returns as pendular_curve_normalised. */
+pendular_status pendular_curve_input(const pendular_input *in, pendular_point *pts,
+                                     pendular_curve_info *info, pendular_error *err);
+
 /* pendular_rescale_curve: the physical points (n) of a normalised curve np
  * of the case c (nc its normalised form, o the options, d_rup the normalised
- * rupture distance), and *info.  Pure arithmetic, as pendular_rescale. */
+ * rupture distance), and *info.  Pure arithmetic, as pendular_rescale; for
+ * model "auto" each point's model and error_bound are the choice at its
+ * separation (pendular_force's for that case). */
 void pendular_rescale_curve(const pendular_case *c, const pendular_ncase *nc,
                             const pendular_options *o, const pendular_npoint *np, size_t n,
                             double d_rup, pendular_point *pts, pendular_curve_info *info);
+
+/* HYSTERESIS CYCLE (motion PENDULAR_MOTION_CYCLE).  A pair brought
+ * together and pulled apart again: two curves of the same range, each
+ * exactly the plain curve of its motion:
+ *   approach  motion APPROACH, the contact angles (advancing); with bridge
+ *             AT_CONTACT (default) every point at separation > 0 is
+ *             not_formed (force 0, the spheres have not touched yet), the
+ *             point at contact is the plain curve's;
+ *   retract   motion RETRACT, the receding angles, from contact to the
+ *             receding bridge's rupture;
+ * and the work of rupture W = integral of F dd over the retraction branch
+ * from contact to its rupture distance (J): Simpson's rule on its own
+ * PENDULAR_WORK_POINTS linear points (as pendular_work_of_rupture), so it
+ * does not depend on the range shown.  Points run in increasing separation
+ * on both branches (the approach is travelled from the last to the first). */
+#define PENDULAR_WORK_POINTS 1001
+
+/* What a cycle reports besides its points. */
+typedef struct {
+    pendular_curve_info approach, retract; /* as a plain curve of each */
+    double work_of_rupture;                /* J (0 unless work_status is OK) */
+    pendular_status work_status;           /* PENDULAR_OK, or why there is no
+                                              work of rupture (work_error) */
+    pendular_error work_error;
+    int bridge;                            /* a pendular_bridge */
+    unsigned effects;                      /* PENDULAR_EFFECT_* */
+} pendular_cycle_info;
+
+/* pendular_cycle_inputs: the three curve requests of the cycle request in
+ * (motion CYCLE): out[0] the approach, out[1] the retraction (in's range,
+ * motion APPROACH and RETRACT, bridge AT_CONTACT), out[2] the work's (the
+ * retraction from 0 to the rupture distance, PENDULAR_WORK_POINTS linear).
+ * Solved like any curve (a cache may serve them), they are given to
+ * pendular_cycle_finish.  A budget of in covers the three: their deadline
+ * is set to the budget's end, counted from this call. */
+void pendular_cycle_inputs(const pendular_input *in, pendular_input out[3]);
+
+/* pendular_cycle_finish: the cycle of in from its solved curves: marks the
+ * approach points (n, in place) not formed where in's bridge says so;
+ * *info from the two branches' infos and the work curve (nw points, all
+ * solved, the last at its rupture distance).  Returns info->work_status:
+ * PENDULAR_OK, or (err and info->work_error filled, field
+ * "work_of_rupture") why the work cannot be computed: a work point failed
+ * (e.g. the model's bridge breaks before the criterion's distance); no
+ * number is made up for it, the branches still stand. */
+pendular_status pendular_cycle_finish(const pendular_input *in, pendular_point *approach,
+                                      size_t n, const pendular_curve_info *approach_info,
+                                      const pendular_curve_info *retract_info,
+                                      const pendular_point *work, size_t nw,
+                                      pendular_cycle_info *info, pendular_error *err);
+
+/* pendular_curve_cycle: the cycle of a curve request in (motion CYCLE;
+ * from a reader, or pendular_input_init(&in, PENDULAR_FOR_CURVE) and its
+ * c, o, d and range set by hand): the three curves of
+ * pendular_cycle_inputs by pendular_curve_input, then
+ * pendular_cycle_finish.  approach and retract receive in->range.points
+ * points each.  Returns as pendular_curve_input (points failing one by one
+ * carry their status: see pendular_curve_answered), then the work's status
+ * (a work of rupture that cannot be computed fails that one number: the
+ * cycle is still an answer); a cycle without a receding angle is
+ * PENDULAR_EINVAL naming "contact_angle_receding".
+ * Allocates the work curve.  pendulard's POST /curve and `pendular curve`
+ * answer the same (the daemon through its cache). */
+pendular_status pendular_curve_cycle(const pendular_input *in, pendular_point *approach,
+                                     pendular_point *retract, pendular_cycle_info *info,
+                                     pendular_error *err);
 
 /* ------------------------------------------------------------------ cache */
 

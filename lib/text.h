@@ -114,12 +114,30 @@ void pendular_write_result_csv_header(pendular_sbuf *b);
 void pendular_write_result_csv(pendular_sbuf *b, const pendular_result *r);
 
 /* pendular_write_curve_json: the JSON object of POST /curve: the n points
- * (failed ones with null forces and their status), the rupture distance,
- * criterion, model and the normalised case; "cached" last unless < 0. */
+ * (failed ones with null forces and their status; under model "auto" each
+ * with its model and error_bound), the rupture distance, criterion, model
+ * and the normalised case; "cached" last unless < 0. */
 void pendular_write_curve_json(pendular_sbuf *b, const pendular_curve_info *info,
                                const pendular_point *pts, size_t n, int cached);
 
-/* pendular_write_curve_csv: the points as CSV with a header row. */
-void pendular_write_curve_csv(pendular_sbuf *b, const pendular_point *pts, size_t n);
+/* pendular_write_curve_csv: the points as CSV with a header row (under
+ * model "auto", info->model, the columns model and error_bound too). */
+void pendular_write_curve_csv(pendular_sbuf *b, const pendular_curve_info *info,
+                              const pendular_point *pts, size_t n);
+
+/* pendular_write_cycle_json: the JSON object of POST /curve with motion
+ * "cycle": {"motion":"cycle","bridge":..,"approach":<curve>,"retract":
+ * <curve>,"work_of_rupture":J,"effects":[..]} and "cached" last unless < 0;
+ * each <curve> is the object pendular_write_curve_json writes for that
+ * branch's points (n each) without "cached". */
+void pendular_write_cycle_json(pendular_sbuf *b, const pendular_cycle_info *info,
+                               const pendular_point *approach, const pendular_point *retract,
+                               size_t n, int cached);
+
+/* pendular_write_cycle_csv: both branches as CSV: a first column "branch"
+ * (approach, then retract), then the columns of pendular_write_curve_csv. */
+void pendular_write_cycle_csv(pendular_sbuf *b, const pendular_cycle_info *info,
+                              const pendular_point *approach, const pendular_point *retract,
+                              size_t n);
 
 #endif

@@ -27,6 +27,19 @@ void pendular_write_error_json(pendular_sbuf *b, const char *code, const char *f
 /* NAME_VALUE: the literal `"name":` text and the number x. */
 #define NAME_VALUE(b, name, x) (PENDULAR_SB_LIT(b, name), pendular_sb_g17(b, x))
 
+/* write_effects: `,"effects":[...]`, the names of the set bits in order. */
+static void write_effects(pendular_sbuf *b, unsigned effects)
+{
+    PENDULAR_SB_LIT(b, ",\"effects\":[");
+    for (size_t i = 0, n = 0; i < PENDULAR_EFFECT_COUNT; i++)
+        if (effects & (1u << i)) {
+            pendular_sb_str(b, n++ ? ",\"" : "\"");
+            pendular_sb_str(b, pendular_effect_name(i));
+            pendular_sb_str(b, "\"");
+        }
+    PENDULAR_SB_LIT(b, "]");
+}
+
 /* pendular_write_result_json: see text.h. */
 int pendular_write_result_json(pendular_sbuf *b, const pendular_result *r, int cached)
 {
@@ -57,14 +70,7 @@ int pendular_write_result_json(pendular_sbuf *b, const pendular_result *r, int c
         NAME_VALUE(b, ",\"force_viscous\":", r->force_viscous);
         NAME_VALUE(b, ",\"force_total\":", r->force_total);
     }
-    PENDULAR_SB_LIT(b, ",\"effects\":[");
-    for (size_t i = 0, n = 0; i < PENDULAR_EFFECT_COUNT; i++)
-        if (r->effects & (1u << i)) {
-            pendular_sb_str(b, n++ ? ",\"" : "\"");
-            pendular_sb_str(b, pendular_effect_name(i));
-            pendular_sb_str(b, "\"");
-        }
-    PENDULAR_SB_LIT(b, "]");
+    write_effects(b, r->effects);
     if (r->ruptured) PENDULAR_SB_LIT(b, ",\"ruptured\":true,\"status\":\"ruptured\"");
     else PENDULAR_SB_LIT(b, ",\"ruptured\":false,\"status\":\"ok\"");
     NAME_VALUE(b, ",\"rupture_distance\":", r->rupture_distance);
@@ -147,6 +153,7 @@ static const char *point_status(const pendular_point *p)
 {
     if (p->status != PENDULAR_OK) return pendular_status_code(p->status);
     if (!point_ok(p)) return pendular_status_code(PENDULAR_EBADFUNC);
+    if (p->not_formed) return "not_formed";
     return p->ruptured ? "ruptured" : "ok";
 }
 
@@ -156,11 +163,24 @@ static double finite_or_0(double x)
     return isfinite(x) ? x : 0.0;
 }
 
-/* pendular_write_curve_json: see text.h. */
-void pendular_write_curve_json(pendular_sbuf *b, const pendular_curve_info *info,
-                               const pendular_point *pts, size_t n, int cached)
+/* per_point_model: 1 if the points of a curve of info name their model
+ * (model "auto" chooses per point). */
+static int per_point_model(const pendular_curve_info *info)
 {
-    pendular_sb_str(b, "{\"points\":[");
+    return info && info->model && strcmp(info->model, "auto") == 0;
+}
+
+/* has_bound: 1 if p names a model with an established error bound. */
+static int has_bound(const pendular_point *p)
+{
+    return p->model && p->error_bound >= 0.0 && isfinite(p->error_bound);
+}
+
+/* write_points_json: `"points":[...]` of n points; with models, each
+ * point's model and error_bound (null where there is none). */
+static void write_points_json(pendular_sbuf *b, const pendular_point *pts, size_t n, int models)
+{
+    pendular_sb_str(b, "\"points\":[");
     for (size_t i = 0; i < n; i++) {
         const pendular_point *p = &pts[i];
         pendular_sb_str(b, i ? ",{\"separation\":" : "{\"separation\":");
@@ -174,10 +194,28 @@ void pendular_write_curve_json(pendular_sbuf *b, const pendular_curve_info *info
         }
         pendular_sb_str(b, ",\"status\":\"");
         pendular_sb_str(b, point_status(p));
-        pendular_sb_str(b, "\"}");
+        pendular_sb_str(b, "\"");
+        if (models) {
+            pendular_sb_str(b, ",\"model\":");
+            if (p->model) pendular_sb_json(b, p->model);
+            else pendular_sb_str(b, "null");
+            if (has_bound(p)) NAME_VALUE(b, ",\"error_bound\":", p->error_bound);
+            else pendular_sb_str(b, ",\"error_bound\":null");
+        }
+        pendular_sb_str(b, "}");
     }
+    pendular_sb_str(b, "]");
+}
+
+/* write_curve_body: the curve object of info and its points, without its
+ * closing brace. */
+static void write_curve_body(pendular_sbuf *b, const pendular_curve_info *info,
+                             const pendular_point *pts, size_t n)
+{
+    pendular_sb_str(b, "{");
+    write_points_json(b, pts, n, per_point_model(info));
     const pendular_ncase *nc = &info->normalised;
-    NAME_VALUE(b, "],\"rupture_distance\":", finite_or_0(info->rupture_distance));
+    NAME_VALUE(b, ",\"rupture_distance\":", finite_or_0(info->rupture_distance));
     pendular_sb_str(b, ",\"rupture_criterion\":");
     pendular_sb_json(b, info->rupture_criterion ? info->rupture_criterion : "");
     pendular_sb_str(b, ",\"model\":");
@@ -188,15 +226,31 @@ void pendular_write_curve_json(pendular_sbuf *b, const pendular_curve_info *info
     NAME_VALUE(b, ",\"contact_angle_b\":", nc->contact_angle_b);
     pendular_sb_str(b, info->swapped ? ",\"swapped\":true" : ",\"swapped\":false");
     NAME_VALUE(b, ",\"rupture_distance\":", finite_or_0(info->rupture_distance_normalised));
-    pendular_sb_str(b, cached < 0 ? "}}" : cached ? "},\"cached\":true}" : "},\"cached\":false}");
+    pendular_sb_str(b, "}");
 }
 
-/* pendular_write_curve_csv: see text.h. */
-void pendular_write_curve_csv(pendular_sbuf *b, const pendular_point *pts, size_t n)
+/* write_cached: the closing of a reply: `}`, or `,"cached":..}` (cached >= 0). */
+static void write_cached(pendular_sbuf *b, int cached)
 {
-    pendular_sb_str(b, "separation,force,force_normalised,ruptured,status\n");
+    pendular_sb_str(b, cached < 0 ? "}" : cached ? ",\"cached\":true}" : ",\"cached\":false}");
+}
+
+/* pendular_write_curve_json: see text.h. */
+void pendular_write_curve_json(pendular_sbuf *b, const pendular_curve_info *info,
+                               const pendular_point *pts, size_t n, int cached)
+{
+    write_curve_body(b, info, pts, n);
+    write_cached(b, cached);
+}
+
+/* write_points_csv: a CSV row per point, each after the cell prefix (with
+ * its comma; "" for none); with models, the model and error_bound cells. */
+static void write_points_csv(pendular_sbuf *b, const char *prefix, const pendular_point *pts,
+                             size_t n, int models)
+{
     for (size_t i = 0; i < n; i++) {
         const pendular_point *p = &pts[i];
+        pendular_sb_str(b, prefix);
         pendular_sb_g17(b, finite_or_0(p->separation));
         if (point_ok(p)) {
             NAME_VALUE(b, ",", p->force);
@@ -206,6 +260,61 @@ void pendular_write_curve_csv(pendular_sbuf *b, const pendular_point *pts, size_
             pendular_sb_str(b, ",,,false,");
         }
         pendular_sb_str(b, point_status(p));
+        if (models) {
+            pendular_sb_str(b, ",");
+            pendular_sb_str(b, p->model ? p->model : "");
+            pendular_sb_str(b, ",");
+            if (has_bound(p)) pendular_sb_g17(b, p->error_bound);
+        }
         pendular_sb_str(b, "\n");
     }
+}
+
+#define CURVE_CSV_HEADER "separation,force,force_normalised,ruptured,status"
+#define MODEL_CSV_COLUMNS ",model,error_bound"
+
+/* pendular_write_curve_csv: see text.h. */
+void pendular_write_curve_csv(pendular_sbuf *b, const pendular_curve_info *info,
+                              const pendular_point *pts, size_t n)
+{
+    int models = per_point_model(info);
+    pendular_sb_str(b, models ? CURVE_CSV_HEADER MODEL_CSV_COLUMNS "\n" : CURVE_CSV_HEADER "\n");
+    write_points_csv(b, "", pts, n, models);
+}
+
+/* pendular_write_cycle_json: see text.h. */
+void pendular_write_cycle_json(pendular_sbuf *b, const pendular_cycle_info *info,
+                               const pendular_point *approach, const pendular_point *retract,
+                               size_t n, int cached)
+{
+    pendular_sb_str(b, info->bridge == PENDULAR_BRIDGE_EXISTS
+                           ? "{\"motion\":\"cycle\",\"bridge\":\"exists\",\"approach\":"
+                           : "{\"motion\":\"cycle\",\"bridge\":\"at_contact\",\"approach\":");
+    write_curve_body(b, &info->approach, approach, n);
+    pendular_sb_str(b, "},\"retract\":");
+    write_curve_body(b, &info->retract, retract, n);
+    if (info->work_status == PENDULAR_OK) { /* absent when it was not computed */
+        NAME_VALUE(b, "},\"work_of_rupture\":", finite_or_0(info->work_of_rupture));
+    } else {
+        const pendular_error *e = &info->work_error;
+        pendular_sb_str(b, "},\"work_error\":{\"code\":");
+        pendular_sb_json(b, pendular_error_code(e));
+        pendular_sb_str(b, ",\"message\":");
+        pendular_sb_json(b, e->message);
+        pendular_sb_str(b, ",\"field\":\"work_of_rupture\"}");
+    }
+    write_effects(b, info->effects);
+    write_cached(b, cached);
+}
+
+/* pendular_write_cycle_csv: see text.h. */
+void pendular_write_cycle_csv(pendular_sbuf *b, const pendular_cycle_info *info,
+                              const pendular_point *approach, const pendular_point *retract,
+                              size_t n)
+{
+    int models = per_point_model(&info->approach);
+    pendular_sb_str(b, models ? "branch," CURVE_CSV_HEADER MODEL_CSV_COLUMNS "\n"
+                              : "branch," CURVE_CSV_HEADER "\n");
+    write_points_csv(b, "approach,", approach, n, models);
+    write_points_csv(b, "retract,", retract, n, models);
 }

@@ -487,6 +487,7 @@ static void test_same_errors(void **state)
         "{\"radius_a\":35e-6,\"radius_b\":19e-6,\"separation\":1e-7,\"volume\":1e-40,\"contact_angle\":10,\"surface_tension\":0.0275}",
         "{\"radius_a\":35e-6,\"radius_b\":19e-9,\"separation\":1e-7,\"volume\":1.2e-18,\"contact_angle\":10,\"surface_tension\":0.0275}",
         "{\"radius_a\":35e-6,\"radius_b\":19e-6,\"separation\":1e-7,\"volume\":\"big\",\"contact_angle\":10,\"surface_tension\":0.0275}",
+        "{\"radius_a\":35e-6,\"radius_b\":19e-6,\"separation\":1e-7,\"volume\":1.2e-18,\"contact_angle\":10,\"surface_tension\":0.0275,\"contact_angle_receding\":5,\"motion\":\"cycle\"}",
     };
     static char out[1 << 14], cmd[4096];
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
@@ -581,6 +582,34 @@ static void test_same_bytes(void **state)
     assert_int_equal(run_shell(cmd, out, sizeof out), 0);
     assert_string_equal(out, http);
     free(http);
+    /* a hysteresis cycle, model auto (a model per point), and the cycle's
+       error without a receding angle */
+    static const char *const curves[] = {
+        "{\"radius_a\":0.5,\"radius_b\":1,\"volume\":0.001,\"contact_angle\":30,"
+        "\"contact_angle_receding_a\":10,\"surface_tension\":0.07,\"points\":5,\"motion\":\"cycle\"}",
+        "{\"radius_a\":0.5,\"radius_b\":1,\"volume\":0.001,\"contact_angle\":30,"
+        "\"surface_tension\":0.07,\"points\":5,\"separation_max\":0.08,\"model\":\"auto\",\"max_error\":0.05}",
+        "{\"radius_a\":0.5,\"radius_b\":1,\"volume\":0.001,\"contact_angle\":30,"
+        "\"surface_tension\":0.07,\"points\":5,\"motion\":\"cycle\",\"bridge\":\"exists\"}",
+    };
+    for (size_t i = 0; i < sizeof curves / sizeof curves[0]; i++) {
+        int bad = i == 2;
+        flags_of(curves[i], flags, sizeof flags);
+        http = handler(1, curves[i], NULL, &st);
+        assert_int_equal(st, bad ? 400 : 200);
+        if (!bad) without_cached(http);
+        snprintf(cmd, sizeof cmd, CLI " curve%s", flags);
+        assert_int_equal(run_shell(cmd, out, sizeof out), bad);
+        out[strcspn(out, "\n")] = '\0';
+        if (strcmp(out, http) != 0) fail_msg("\n  CLI  %s\n  HTTP %s", out, http);
+        free(http);
+        if (bad) continue;
+        http = handler(1, curves[i], "text/csv", &st);
+        snprintf(cmd, sizeof cmd, CLI " curve%s --format csv", flags);
+        assert_int_equal(run_shell(cmd, out, sizeof out), 0);
+        assert_string_equal(out, http);
+        free(http);
+    }
 }
 
 int main(void)

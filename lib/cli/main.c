@@ -190,17 +190,39 @@ static void print_force_table(const pendular_result *r)
            "model", r->model, "rupture_criterion", r->rupture_criterion);
 }
 
+/* print_points_table: the rows of n points (the model column under auto). */
+static void print_points_table(const pendular_curve_info *info, const pendular_point *p, size_t n)
+{
+    int models = strcmp(info->model, "auto") == 0;
+    printf("%14s %14s %16s %9s  %-10s%s\n", "separation_m", "force_N", "force_normalised",
+           "ruptured", "status", models ? "  model" : "");
+    for (size_t i = 0; i < n; i++) {
+        const char *st = p[i].not_formed ? "not_formed" : pendular_status_code(p[i].status);
+        printf("%14.6g %14.6g %16.6g %9s  %-10s", p[i].separation, p[i].force,
+               p[i].force_normalised, p[i].ruptured ? "yes" : "no", st);
+        if (models) printf("  %s", p[i].model ? p[i].model : "-");
+        printf("\n");
+    }
+}
+
 /* print_curve_table: --format table of `curve`: a row per point. */
 static void print_curve_table(const pendular_curve_info *info, const pendular_point *p, size_t n)
 {
     printf("# model %s, rupture criterion %s, rupture distance %.6g m\n", info->model,
            info->rupture_criterion, info->rupture_distance);
-    printf("%14s %14s %16s %9s  %s\n", "separation_m", "force_N", "force_normalised",
-           "ruptured", "status");
-    for (size_t i = 0; i < n; i++)
-        printf("%14.6g %14.6g %16.6g %9s  %s\n", p[i].separation, p[i].force,
-               p[i].force_normalised, p[i].ruptured ? "yes" : "no",
-               pendular_status_code(p[i].status));
+    print_points_table(info, p, n);
+}
+
+/* print_cycle_table: --format table of a cycle: each branch, then the work. */
+static void print_cycle_table(const pendular_cycle_info *info, const pendular_point *approach,
+                              const pendular_point *retract, size_t n)
+{
+    printf("# approach (bridge %s)\n", info->bridge == PENDULAR_BRIDGE_EXISTS ? "exists"
+                                                                               : "at_contact");
+    print_curve_table(&info->approach, approach, n);
+    printf("# retract\n");
+    print_curve_table(&info->retract, retract, n);
+    printf("# work of rupture %.6g J\n", info->work_of_rupture);
 }
 
 /* cmd_force: `pendular force`. */
@@ -229,48 +251,42 @@ static int cmd_force(cli_args *a, int csv)
     return r.status == PENDULAR_OK ? 0 : 1;
 }
 
-/* cmd_curve: `pendular curve`: the daemon's steps without its cache. */
+/* cmd_curve: `pendular curve`: the daemon's steps without its cache
+ * (pendular_curve_input, or for motion cycle pendular_curve_cycle). */
 static int cmd_curve(cli_args *a, int csv)
 {
     pendular_sbuf b = {NULL, 0, 0, 0, 0};
     pendular_input *in = &a->preset;
-    pendular_ncase nc;
     pendular_curve_info info;
-    double d_min, d_max, d_rup = 0.0;
-    int swapped, rc = 1;
+    pendular_cycle_info cinfo;
+    int rc = 1;
     pendular_status st = a->bad ? PENDULAR_EINVAL : pendular_input_finish(in, &a->err);
-    if (st == PENDULAR_OK)
-        st = pendular_normalise_curve(&in->c, &in->o, &in->range, &nc, &d_min, &d_max, &swapped,
-                                      &a->err);
+    int cycle = in->d.motion == PENDULAR_MOTION_CYCLE;
     size_t n = st == PENDULAR_OK ? (size_t)in->range.points : 0;
-    pendular_npoint *np = n ? calloc(n, sizeof *np) : NULL;
-    pendular_point *pts = n ? calloc(n, sizeof *pts) : NULL;
-    if (st == PENDULAR_OK && (!np || !pts)) {
+    pendular_point *pts = n ? calloc(cycle ? 2 * n : n, sizeof *pts) : NULL;
+    if (st == PENDULAR_OK && !pts) {
         fprintf(stderr, "pendular: out of memory\n");
         goto done;
     }
     if (st == PENDULAR_OK)
-        st = pendular_curve_normalised(&nc, &in->o, d_min, d_max, n,
-                                       (pendular_spacing)in->range.spacing, np, &d_rup, &a->err);
+        st = cycle ? pendular_curve_cycle(in, pts, pts + n, &cinfo, &a->err)
+                   : pendular_curve_input(in, pts, &info, &a->err);
     if (!pendular_curve_answered(st, &a->err)) {
         if (csv == 2) print_error_table(&a->err);
         else print_error(&b, &a->err);
     } else {
-        pendular_rescale_curve(&in->c, &nc, &in->o, np, n, d_rup, pts, &info);
-        if (csv == 2) {
-            print_curve_table(&info, pts, n);
-        } else if (csv) {
-            pendular_write_curve_csv(&b, pts, n);
-        } else {
-            pendular_write_curve_json(&b, &info, pts, n, -1);
-            pendular_sb_str(&b, "\n");
-        }
+        if (csv == 2 && cycle) print_cycle_table(&cinfo, pts, pts + n, n);
+        else if (csv == 2) print_curve_table(&info, pts, n);
+        else if (csv && cycle) pendular_write_cycle_csv(&b, &cinfo, pts, pts + n, n);
+        else if (csv) pendular_write_curve_csv(&b, &info, pts, n);
+        else if (cycle) pendular_write_cycle_json(&b, &cinfo, pts, pts + n, n, -1);
+        else pendular_write_curve_json(&b, &info, pts, n, -1);
+        if (!csv) pendular_sb_str(&b, "\n");
         rc = st == PENDULAR_OK ? 0 : 1;
     }
     out_flush(&b);
 done:
     free(b.buf);
-    free(np);
     free(pts);
     return rc;
 }
