@@ -84,6 +84,7 @@ typedef struct {
     double separation;       /* m, surface gap (negative: overlap) */
     double normal[3];        /* unit vector from a's centre to b's */
     double volume;           /* m^3 */
+    double radius_a, radius_b; /* m, particles a's and b's (for the solve) */
     double relative_velocity;/* m/s, gap growth rate (0 without velocities) */
     int motion;              /* a pendular_motion: how the bridge's angles were chosen */
     double contact_angle_a, contact_angle_b; /* degrees, the angles solved */
@@ -92,6 +93,12 @@ typedef struct {
     int contact;             /* 1: overlapping, solved at separation 0 */
     int ruptured;            /* 1: beyond the rupture distance, no force */
     int cached;              /* 1: the solver reported a cache hit */
+    const char *model;       /* the model that answered (static; under
+                                "auto" the one chosen for this bridge) */
+    double error_bound;      /* under "auto": that model's relative error
+                                bound in F for this bridge (-1: none
+                                established); otherwise -1 (not computed:
+                                GET /models lists the bounds) */
     unsigned effects;        /* PENDULAR_EFFECT_* computed for this bridge */
     pendular_status status;  /* PENDULAR_OK unless this bridge failed */
 } pendular_scene_pair;
@@ -131,8 +138,15 @@ typedef pendular_status (*pendular_bridge_solver)(void *ctx, const pendular_case
 pendular_status pendular_scene_pairs(const pendular_scene *s, pendular_scene_result *out);
 
 /* pendular_scene_solve: solve pairs [begin, end) of out with solve (NULL:
- * pendular_force_moving).  Disjoint ranges may run on different threads at once.
- * Fills each pair's force, force_viscous, ruptured, cached and status. */
+ * the library's own, equal to pendular_force_moving bit for bit but without
+ * its per-call work: the scene's options and dynamics are checked once per
+ * call, then each bridge's own inputs and the model's solve; no allocation,
+ * no lock).  Disjoint ranges may run on different threads at once.  Fills
+ * each pair's force, force_viscous, ruptured, cached, model, error_bound
+ * and status.  A bridge the model says cannot exist at its gap
+ * (PENDULAR_ENOBRIDGE: its own limit, such as young-laplace's stability
+ * limit chosen by "auto", is nearer than the criterion's distance) is
+ * ruptured. */
 void pendular_scene_solve(const pendular_scene *s, pendular_scene_result *out, size_t begin,
                           size_t end, pendular_bridge_solver solve, void *ctx);
 

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "auto.h"
 #include "model.h"
 #include "pendular_scene.h"
 
@@ -226,7 +227,7 @@ static double receding(const pendular_scene *s, size_t i)
  * its advancing angles. */
 static pendular_case pair_case(const pendular_scene *s, const pendular_scene_pair *p)
 {
-    pendular_case c = {s->particles[p->a].radius, s->particles[p->b].radius,
+    pendular_case c = {p->radius_a, p->radius_b,
                        p->contact ? 0.0 : p->separation, p->volume,
                        advancing(s, p->a), advancing(s, p->b), s->surface_tension};
     return c;
@@ -268,6 +269,8 @@ static int fill_pair(const pendular_scene *s, size_t a, size_t b, double V,
     p->a = a;
     p->b = b;
     p->volume = V;
+    p->radius_a = pa->radius;
+    p->radius_b = pb->radius;
     p->separation = dist - pa->radius - pb->radius;
     p->contact = p->separation < 0.0;
     double vn = 0.0;
@@ -487,8 +490,18 @@ static pendular_status direct_solver(void *ctx, const pendular_case *c,
     return pendular_force_moving(c, d, o, out);
 }
 
-/* solve_pair: solve one pair (solve applies the effects: pendular_force);
- * fills its outputs; the error, if any, into *err. */
+/* is_auto: 1 if the scene's model is "auto" (the model is chosen per bridge). */
+static int is_auto(const pendular_scene *s)
+{
+    return s->options.model && strcmp(s->options.model, "auto") == 0;
+}
+
+/* solve_pair: solve one pair through solve (which applies the effects:
+ * pendular_force_moving); fills its outputs; the error, if any, into *err.
+ * A bridge the model says cannot exist at its gap (PENDULAR_ENOBRIDGE: the
+ * model's own limit, e.g. young-laplace's stability limit under "auto", is
+ * nearer than the rupture criterion's distance) is ruptured: no bridge, no
+ * force, as beyond the rupture distance. */
 static void solve_pair(const pendular_scene *s, pendular_scene_pair *p,
                        pendular_bridge_solver solve, void *ctx, pendular_error *err)
 {
@@ -500,6 +513,22 @@ static void solve_pair(const pendular_scene *s, pendular_scene_pair *p,
     p->cached = cached;
     p->force = p->force_viscous = 0.0;
     p->ruptured = 0;
+    p->model = r.model;
+    p->error_bound = is_auto(s) ? r.error_bound : -1.0;
+    if (st == PENDULAR_ENOBRIDGE) { /* the model's own limit is nearer: no bridge */
+        pendular_case m = pendular_moving_case(&c, &d);
+        pendular_ncase nc;
+        double bound = -1.0;
+        const char *name = pendular_normalise(&m, &nc, NULL, NULL) == PENDULAR_OK
+                               ? pendular_answer(&nc, &s->options, &bound, NULL)
+                               : NULL;
+        if (name) p->model = pendular_model_find(name)->name; /* the model that said so */
+        if (name && is_auto(s)) p->error_bound = bound;
+        p->ruptured = 1;
+        p->effects = PENDULAR_EFFECT_CAPILLARY | PENDULAR_EFFECT_RUPTURE;
+        p->status = PENDULAR_OK;
+        return;
+    }
     if (st != PENDULAR_OK) {
         p->status = st;
         if (err) *err = r.error;
@@ -512,13 +541,158 @@ static void solve_pair(const pendular_scene *s, pendular_scene_pair *p,
     p->status = PENDULAR_OK;
 }
 
+/* ------------------------------------------------ the direct solve's fast path
+ *
+ * With the default solver every bridge is pendular_force_moving(c, d, o): a
+ * walk of the field table over the case, the options and the dynamics, the
+ * normalisation, the rupture criterion, the model's solve and the rescale.
+ * In a scene all but a few of those inputs are the scene's: the options,
+ * the surface tension, the radii and angles of the particles and the
+ * scene's dynamics are validated once (validate_scene, and the plan below),
+ * so a bridge only needs the checks of what is its own (its separation,
+ * its relative velocity, the radius ratio and V/R_max^3), then the model's
+ * solve itself.  The steps are pendular_force's, in its order and with its
+ * arithmetic, so the result is the same bit for bit (test_scene checks it
+ * against pendular_force_moving); a pair that any check, the solve or the
+ * effects refuse takes the full path, which gives the error its message.
+ * (The one check left to the full path: the driver also fails a solve with
+ * a non-finite output the scene does not use; here only the force is read.)
+ */
+
+/* The library's default iteration cap (pendular.h: max_iterations 0 =
+ * default, 100). */
+#define DEFAULT_MAX_ITERATIONS 100
+
+/* The scene-wide part of the direct solve, resolved once per call. */
+typedef struct {
+    int fast;                       /* 0: every pair takes the full path */
+    pendular_options e;             /* the options, the defaults filled in */
+    const pendular_model_type *m;   /* the model (NULL under auto: per bridge) */
+    double tol;                     /* its effective tolerance */
+    int lian;                       /* the criterion is Lian's closed form */
+    int viscous;                    /* the bridges have a viscous force */
+    const pendular_field *separation, *relative_velocity; /* per-bridge checks */
+} plan;
+
+/* make_plan: the plan of the scene s (validated by pendular_scene_pairs). */
+static plan make_plan(const pendular_scene *s)
+{
+    plan pl;
+    memset(&pl, 0, sizeof pl);
+    pl.e = s->options;
+    if (!pl.e.model) pl.e.model = pendular_model_name(0); /* the default model */
+    if (!pl.e.rupture) pl.e.rupture = "lian";
+    if (pl.e.max_iterations == 0) pl.e.max_iterations = DEFAULT_MAX_ITERATIONS;
+    pl.lian = strcmp(pl.e.rupture, "lian") == 0;
+    pl.viscous = s->has_viscosity && s->has_velocities;
+    pl.separation = pendular_field_find("separation", 10);
+    pl.relative_velocity = pendular_field_find("relative_velocity", 17);
+    int automatic = strcmp(pl.e.model, "auto") == 0;
+    pl.m = automatic ? NULL : pendular_model_find(pl.e.model);
+    if (pl.m) pl.tol = pl.e.tolerance > 0.0 ? pl.e.tolerance : pl.m->default_tolerance;
+    /* the scene's dynamics, with a zero relative velocity (checked per pair) */
+    pendular_dynamics d = pendular_dynamics_default();
+    d.contact_angle_receding_a = d.contact_angle_receding_b =
+        s->has_contact_angle_receding ? s->contact_angle_receding : -1.0;
+    d.motion = s->motion;
+    if (pl.viscous) {
+        d.viscosity = s->viscosity;
+        d.min_gap = s->min_gap;
+    }
+    /* a budget counts from each call (pendular_force), auto refuses a
+       tolerance: both are left to the full path */
+    pl.fast = (pl.m || automatic) && pl.separation && pl.relative_velocity &&
+              !(s->options.budget > 0.0) && !(automatic && s->options.tolerance != 0.0) &&
+              pendular_validate_dynamics(&d, NULL) == PENDULAR_OK;
+    return pl;
+}
+
+/* fast_pair: solve pair p as pendular_force_moving would, through the plan;
+ * 0, or -1 when the pair must take the full path (nothing written). */
+static int fast_pair(const pendular_scene *s, const plan *pl, pendular_scene_pair *p)
+{
+    /* the case and dynamics from the pair alone (no particle is read: the
+       moving angles are the pair's, and only the viscous force and the
+       hysteresis flag read the dynamics here) */
+    pendular_case c = {p->radius_a, p->radius_b, p->contact ? 0.0 : p->separation, p->volume,
+                       p->contact_angle_a, p->contact_angle_b, s->surface_tension};
+    pendular_dynamics d = pendular_dynamics_default();
+    d.motion = p->motion;
+    if (pl->viscous) {
+        d.viscosity = s->viscosity;
+        d.relative_velocity = p->relative_velocity;
+        d.min_gap = s->min_gap;
+    }
+    if (pendular_field_check(pl->separation, &c, NULL) != PENDULAR_OK) return -1;
+    if (pl->viscous && pendular_field_check(pl->relative_velocity, &d, NULL) != PENDULAR_OK)
+        return -1;
+    /* the moving case (fill_pair chose its angles), normalised as
+       pendular_normalise does: larger sphere first, lengths / R_max */
+    int sw = c.radius_b > c.radius_a;
+    double R = sw ? c.radius_b : c.radius_a;
+    pendular_ncase nc;
+    nc.radius_ratio = (sw ? c.radius_a : c.radius_b) / R;
+    nc.separation = c.separation / R;
+    nc.volume = c.volume / (R * R * R);
+    nc.contact_angle_a = sw ? c.contact_angle_b : c.contact_angle_a;
+    nc.contact_angle_b = sw ? c.contact_angle_a : c.contact_angle_b;
+    if (!(nc.radius_ratio >= PENDULAR_MIN_RADIUS_RATIO && nc.volume >= PENDULAR_MIN_VOLUME &&
+          nc.volume <= PENDULAR_MAX_VOLUME))
+        return -1; /* at or beyond a bound: the library decides */
+    const pendular_model_type *m = pl->m;
+    double tol = pl->tol, bound = -1.0;
+    if (!m) { /* auto: the cheapest model within max_error, at its default tolerance */
+        const char *name = pendular_answer(&nc, &pl->e, &bound, NULL);
+        if (!name) return -1;
+        m = pendular_model_find(name);
+        tol = m->default_tolerance;
+    }
+    pendular_nresult nr;
+    memset(&nr, 0, sizeof nr);
+    double d_rup;
+    if (pl->lian) d_rup = pendular_lian_distance(&nc);
+    else if (pendular_rupture_distance(&nc, &s->options, &d_rup, NULL) != PENDULAR_OK) return -1;
+    nr.rupture_distance = d_rup;
+    if (nc.separation > d_rup) nr.ruptured = 1;
+    else if (m->solve(&nc, &pl->e, tol, NULL, &nr, NULL) != PENDULAR_OK || !isfinite(nr.force))
+        return -1; /* the full path names the failure (a non-finite force: EBADFUNC) */
+    pendular_result r;
+    r.force = M_PI * R * c.surface_tension * nr.force; /* pendular_rescale's */
+    r.ruptured = nr.ruptured;
+    r.effects = PENDULAR_EFFECT_CAPILLARY | PENDULAR_EFFECT_RUPTURE;
+    if (nc.contact_angle_a != 0.0 || nc.contact_angle_b != 0.0) r.effects |= PENDULAR_EFFECT_WETTING;
+    r.force_viscous = 0.0;
+    if (d.motion != PENDULAR_MOTION_NONE || d.viscosity > 0.0) {
+        r.status = PENDULAR_OK;
+        r.model = m->name;
+        r.rupture_criterion = pl->e.rupture;
+        pendular_apply_effects(&c, &d, &r);
+        if (r.status != PENDULAR_OK) return -1;
+    }
+    p->cached = 0;
+    p->force = r.force;
+    p->force_viscous = r.force_viscous;
+    p->ruptured = r.ruptured;
+    p->effects = r.effects;
+    p->model = m->name;
+    p->error_bound = pl->m ? -1.0 : bound;
+    p->status = PENDULAR_OK;
+    return 0;
+}
+
 /* pendular_scene_solve: see pendular_scene.h. */
 void pendular_scene_solve(const pendular_scene *s, pendular_scene_result *out, size_t begin,
                           size_t end, pendular_bridge_solver solve, void *ctx)
 {
-    if (!solve) solve = direct_solver;
     if (end > out->n_pairs) end = out->n_pairs;
-    for (size_t k = begin; k < end; k++) solve_pair(s, &out->pairs[k], solve, ctx, NULL);
+    if (solve) {
+        for (size_t k = begin; k < end; k++) solve_pair(s, &out->pairs[k], solve, ctx, NULL);
+        return;
+    }
+    plan pl = make_plan(s);
+    for (size_t k = begin; k < end; k++)
+        if (!pl.fast || fast_pair(s, &pl, &out->pairs[k]))
+            solve_pair(s, &out->pairs[k], direct_solver, NULL, NULL);
 }
 
 /* pair_failure: out->error for the failed pair k (solved again, on this

@@ -286,6 +286,111 @@ static void test_callback(void **state)
     free(p);
 }
 
+/* full_solver: pendular_force_moving as a callback: the scene's full path
+ * (the default solver takes the fast one). */
+static pendular_status full_solver(void *ctx, const pendular_case *c, const pendular_dynamics *d,
+                                   const pendular_options *o, pendular_result *out, int *cached)
+{
+    (void)ctx;
+    *cached = 0;
+    return pendular_force_moving(c, d, o, out);
+}
+
+/* same_as_full_path: s solved by the default solver (the fast path) and by
+ * pendular_force_moving bridge by bridge give the same status, and the same
+ * bridges with the same bits; returns the number of bridges. */
+static size_t same_as_full_path(const pendular_scene *s)
+{
+    pendular_scene_result fast, full;
+    pendular_status a = pendular_scene_run(s, NULL, NULL, &fast);
+    pendular_status b = pendular_scene_run(s, full_solver, NULL, &full);
+    if (a != b) fail_msg("fast path status %d (%s), full path %d (%s)", a, fast.error.message, b,
+                         full.error.message);
+    if (getenv("SCENE_DEBUG")) fprintf(stderr, "status %d: %s\n", a, fast.error.message);
+    if (a != PENDULAR_OK) {
+        assert_string_equal(fast.error.message, full.error.message);
+        assert_true(fast.error.field == full.error.field ||
+                    strcmp(fast.error.field, full.error.field) == 0);
+    }
+    assert_int_equal(fast.n_pairs, full.n_pairs);
+    for (size_t k = 0; k < fast.n_pairs; k++) {
+        const pendular_scene_pair *p = &fast.pairs[k], *q = &full.pairs[k];
+        assert_true(p->a == q->a && p->b == q->b);
+        if (!(p->force == q->force && p->force_viscous == q->force_viscous))
+            fail_msg("bridge %zu: fast %.17g + %.17g, full %.17g + %.17g", k, p->force,
+                     p->force_viscous, q->force, q->force_viscous);
+        assert_int_equal(p->ruptured, q->ruptured);
+        assert_int_equal(p->effects, q->effects);
+        assert_int_equal(p->status, q->status);
+        assert_string_equal(p->model, q->model);
+        assert_true(p->error_bound == q->error_bound);
+    }
+    for (size_t i = 0; a == PENDULAR_OK && i < s->n_particles; i++)
+        for (int k = 0; k < 3; k++) assert_true(fast.net[i][k] == full.net[i][k]);
+    assert_int_equal(fast.effects, full.effects);
+    size_t n = fast.n_pairs;
+    pendular_scene_free(&fast);
+    pendular_scene_free(&full);
+    return n;
+}
+
+/* The default solver's fast path is pendular_force_moving bit for bit:
+ * every model, the effects, explicit bridges (ruptured ones too), and
+ * bridges the library refuses (the same error). */
+static void test_fast_path(void **state)
+{
+    (void)state;
+    size_t n = 300;
+    pendular_particle *p = random_particles(n, 1e-4, 0.3, 1, 11);
+    for (size_t i = 0; i < n; i += 3) {
+        p[i].velocity[0] = 1e-3 * (double)(i % 7) - 3e-3;
+        p[i].has_contact_angle_receding = i % 2;
+        p[i].contact_angle_receding = 0.5 * p[i].contact_angle;
+    }
+    pendular_scene s = base_scene(p, n, 4e-15);
+    static const char *const models[] = {NULL, "toroidal", "willett", "rabinovich",
+                                         "toroidal-newton", "auto"};
+    for (size_t m = 0; m < sizeof models / sizeof models[0]; m++) {
+        s.options.model = models[m];
+        size_t got = same_as_full_path(&s);
+        if (got <= n / 4) fail_msg("model %s: %zu bridges", models[m] ? models[m] : "default", got);
+    }
+    s.options.model = "auto";
+    s.options.max_error = 0.2;
+    assert_true(same_as_full_path(&s) > n / 4);
+    s.options = pendular_options_default();
+    s.options.tolerance = 1e-6;
+    same_as_full_path(&s);
+    s.options.tolerance = 0;
+    /* the effects: velocities, viscosity, receding angles, motion */
+    s.has_velocities = 1;
+    s.has_viscosity = 1;
+    s.viscosity = 0.01;
+    s.has_contact_angle_receding = 1;
+    s.contact_angle_receding = 3;
+    assert_true(same_as_full_path(&s) > n / 4);
+    s.has_velocities = 0;
+    s.motion = PENDULAR_MOTION_RETRACT;
+    assert_true(same_as_full_path(&s) > n / 4);
+    s.motion = PENDULAR_MOTION_NONE;
+    /* explicit bridges, some beyond rupture, one overlapping pair's too */
+    pendular_scene_bridge b[40];
+    for (size_t k = 0; k < 40; k++) b[k] = (pendular_scene_bridge){k, k + 40, 1e-14};
+    p[1].position[0] = p[41].position[0] + 1e-5; /* 0 and 40 overlap */
+    s.bridges = b;
+    s.n_bridges = 40;
+    assert_int_equal(same_as_full_path(&s), 40);
+    /* a volume beyond V/R^3 = 1 for the pair: the same error both ways */
+    b[7].volume = 1e-6;
+    same_as_full_path(&s);
+    /* a relative velocity beyond its bound (1e6 m/s) */
+    b[7].volume = 1e-14;
+    s.has_velocities = 1;
+    p[b[3].a].velocity[1] = 3e6;
+    same_as_full_path(&s);
+    free(p);
+}
+
 /* expect_error: the scene fails with status st naming field. */
 static void expect_error(const pendular_scene *s, pendular_status st, const char *field)
 {
@@ -406,6 +511,7 @@ int main(void)
         cmocka_unit_test(test_net_by_hand),
         cmocka_unit_test(test_motion_viscous_hysteresis),
         cmocka_unit_test(test_callback),
+        cmocka_unit_test(test_fast_path),
         cmocka_unit_test(test_bad_scenes),
         cmocka_unit_test(test_empty),
         cmocka_unit_test(test_ten_thousand),

@@ -16,7 +16,9 @@
  *   solve   pendular_scene_solve on T threads (T = online cores), each
  *           taking blocks of 512 pairs, then pendular_scene_finish
  *   write   pendular_scene_write_json (the response body)
- * for each model, with its default settings.  Bridges per second is the
+ * for each model, with its default settings ("auto" once: near rupture it
+ * chooses young-laplace, ~1 ms a bridge; the models it chose are listed).
+ * json% is parse plus write.  Bridges per second is the
  * number of candidate pairs solved (bridges plus pairs found beyond
  * rupture) over the solve's wall time; "cpu us/brid" its CPU time (all
  * threads) per pair, which a loaded machine inflates less.
@@ -161,6 +163,8 @@ typedef struct {
     double parse, search, solve, write, total;
     double solve_cpu; /* CPU seconds of the solve, all threads */
     size_t candidates, bridges, examined, bytes;
+    const char *chosen[8]; /* the models that answered, and how many bridges each */
+    size_t n_chosen[8];
 } timing;
 
 /* run_once: parse, search, solve on nthreads, write; 0 or -1. */
@@ -195,6 +199,14 @@ static int run_once(const char *doc, size_t len, const char *model, int nthreads
     if (st) fprintf(stderr, "bench scene: %s\n", r.error.message);
     t->bridges = r.bridges_solved;
     t->examined = r.pairs_examined;
+    memset(t->chosen, 0, sizeof t->chosen);
+    memset(t->n_chosen, 0, sizeof t->n_chosen);
+    for (size_t k = 0; !st && k < r.n_pairs; k++) {
+        size_t j = 0;
+        while (j < 7 && t->chosen[j] && strcmp(t->chosen[j], r.pairs[k].model) != 0) j++;
+        t->chosen[j] = r.pairs[k].model;
+        t->n_chosen[j]++;
+    }
     char *body = NULL;
     size_t blen = 0;
     if (!st) body = pendular_scene_write_json(&in.scene, &r, t3 - t0, &blen);
@@ -213,19 +225,20 @@ static int run_once(const char *doc, size_t len, const char *model, int nthreads
 
 int main(void)
 {
-    static const char *const models[] = {"toroidal", "rabinovich", "willett"};
+    static const char *const models[] = {"toroidal", "rabinovich", "willett", "auto"};
     long nc = sysconf(_SC_NPROCESSORS_ONLN);
     int nthreads = nc < 1 ? 1 : nc > 64 ? 64 : (int)nc;
     size_t len;
     char *doc = make_scene_json(&len);
     printf("solve threads: %d\n", nthreads);
-    printf("%-12s %9s %9s %8s %8s %8s %8s %8s %11s %11s %7s %7s %7s %7s\n", "model",
+    printf("%-12s %9s %9s %8s %8s %8s %8s %8s %11s %11s %7s %7s %7s %7s %7s\n", "model",
            "examined", "bridges", "parse s", "search s", "solve s", "write s", "total s",
-           "bridges/s", "cpu us/brid", "parse%", "search%", "solve%", "write%");
+           "bridges/s", "cpu us/brid", "parse%", "search%", "solve%", "write%", "json%");
     int rc = 0;
     for (size_t m = 0; m < sizeof models / sizeof models[0]; m++) {
         timing best = {0}, t;
-        for (int rep = 0; rep < 3; rep++) {
+        int auto_model = strcmp(models[m], "auto") == 0; /* slow: young-laplace near rupture */
+        for (int rep = 0; rep < (auto_model ? 1 : 3); rep++) {
             if (run_once(doc, len, models[m], nthreads, &t)) {
                 rc = 1;
                 break;
@@ -234,12 +247,16 @@ int main(void)
         }
         if (rc) break;
         printf("%-12s %9zu %9zu %8.3f %8.3f %8.3f %8.3f %8.3f %11.4g %11.3f %6.1f%% %6.1f%% "
-               "%6.1f%% %6.1f%%\n",
+               "%6.1f%% %6.1f%% %6.1f%%\n",
                models[m], best.examined, best.bridges, best.parse, best.search, best.solve,
                best.write, best.total, (double)best.candidates / best.solve,
                1e6 * best.solve_cpu / (double)best.candidates,
                100 * best.parse / best.total, 100 * best.search / best.total,
-               100 * best.solve / best.total, 100 * best.write / best.total);
+               100 * best.solve / best.total, 100 * best.write / best.total,
+               100 * (best.parse + best.write) / best.total);
+        if (auto_model)
+            for (int j = 0; j < 8 && best.chosen[j]; j++)
+                printf("  auto chose %-20s for %zu bridges\n", best.chosen[j], best.n_chosen[j]);
     }
     free(doc);
     return rc;
