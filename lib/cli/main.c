@@ -222,7 +222,10 @@ static void print_cycle_table(const pendular_cycle_info *info, const pendular_po
     print_curve_table(&info->approach, approach, n);
     printf("# retract\n");
     print_curve_table(&info->retract, retract, n);
-    printf("# work of rupture %.6g J\n", info->work_of_rupture);
+    if (info->work_status == PENDULAR_OK)
+        printf("# work of rupture %.6g J\n", info->work_of_rupture);
+    else
+        printf("# no work of rupture: %s\n", info->work_error.message);
 }
 
 /* cmd_force: `pendular force`. */
