@@ -604,7 +604,7 @@ paths:
     post:
       operationId: scene
       summary: The bridges and net forces of an assembly of spheres
-      description: "Pairs by a uniform cell grid, bridges solved on all cores through the same cache as /force (a bridge equals /force for the same pair), net force per particle. With Accept: text/csv the bridges come as CSV (a,b,separation,contact,force_x,force_y,force_z[,force_viscous_x..z],ruptured)."
+      description: "Pairs by a uniform cell grid, bridges solved on all cores through the same cache as /force (a bridge equals /force for the same pair), net force per particle. With Accept: text/csv the bridges come as CSV (a,b,separation,contact,force_x,force_y,force_z[,force_viscous_x..z][,model,error_bound under model auto],ruptured)."
       requestBody:
         required: true
         content:
@@ -1515,7 +1515,7 @@ components:
         model:
           type: string
           default: toroidal
-          description: Physics model of every bridge.
+          description: "Physics model of every bridge; auto chooses per bridge (the cheapest model within max_error for that pair, as /force would) and each bridge names its choice."
         rupture:
           type: string
           default: lian
@@ -1529,6 +1529,9 @@ components:
         max_iterations:
           type: integer
           description: Iteration cap per solve.
+        max_error:
+          type: number
+          description: "Model auto: the largest relative error in F allowed for each bridge, in (0, 1]; 0 or omitted: the toroidal model's bound for the bridge."
     SceneBridge:
       type: object
       required:
@@ -1570,6 +1573,14 @@ components:
           minItems: 3
           maxItems: 3
           description: "force + force_viscous (only with the viscous effect)."
+        model:
+          type: string
+          description: "Model auto only: the model chosen for this bridge."
+        error_bound:
+          type:
+            - number
+            - "null"
+          description: "Model auto only: that model's relative error bound in F for this bridge (null: none established)."
         ruptured:
           type: boolean
     SceneResponse:

@@ -205,7 +205,8 @@ typedef struct {
  *    "bridges"?: [{"a": id, "b": id, "volume": v}, ...] | "volume_per_bridge"?: v,
  *    "surface_tension": s, "contact_angle"?, "contact_angle_receding"?,
  *    "motion"?: "none" | "approach" | "retract", "viscosity"?, "min_gap"?,
- *    "model"?, "rupture"?, "tolerance"?, "increments"?, "max_iterations"?}
+ *    "model"?, "rupture"?, "tolerance"?, "increments"?, "max_iterations"?,
+ *    "max_error"? (model "auto")}
  * (SI units, degrees).  A particle without a velocity, in a scene where some
  * have one, is at rest.  Checks shape and types only, and that the scene has
  * at most max_particles particles; bounds are pendular_scene_pairs'.
@@ -221,6 +222,8 @@ void pendular_scene_input_free(pendular_scene_input *in);
  *   {"bridges": [{"a": id, "b": id, "separation": m, "contact": bool,
  *                 "force": [x, y, z] (N, capillary, on particle a),
  *                 "force_viscous"?: [..], "force_total"?: [..] (viscous only),
+ *                 "model"?: name, "error_bound"?: number | null (model "auto"
+ *                 only: the model chosen for this bridge and its bound),
  *                 "ruptured": bool}, ...],
  *    "particles": [{"id": id, "force": [x, y, z]} (net, N), ...],
  *    "counts": {"particles", "pairs_examined", "bridges", "bridges_solved",
@@ -233,7 +236,8 @@ char *pendular_scene_write_json(const pendular_scene *s, const pendular_scene_re
                                 double seconds, size_t *len);
 
 /* pendular_scene_write_csv: the bridges as CSV with a header row (a, b,
- * separation, contact, force_x..z[, force_viscous_x..z], ruptured).
+ * separation, contact, force_x..z[, force_viscous_x..z][, model,
+ * error_bound (model "auto"; an empty bound: none)], ruptured).
  * Returns malloc'd text, or NULL. */
 char *pendular_scene_write_csv(const pendular_scene *s, const pendular_scene_result *r,
                                size_t *len);

@@ -215,6 +215,7 @@ static int read_top(pendular_scene_input *in, pendular_error *err, const char *k
     }
     if (strcmp(key, "min_gap") == 0) return number(in, err, v, key, &s->min_gap);
     if (strcmp(key, "tolerance") == 0) return number(in, err, v, key, &s->options.tolerance);
+    if (strcmp(key, "max_error") == 0) return number(in, err, v, key, &s->options.max_error);
     if (strcmp(key, "increments") == 0 || strcmp(key, "max_iterations") == 0) {
         if (!json_is_integer(v) || json_integer_value(v) < -1000000000 ||
             json_integer_value(v) > 1000000000)

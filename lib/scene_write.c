@@ -39,6 +39,21 @@ static void vec(text *t, double F, const double n[3])
     str(t, "]");
 }
 
+/* per_bridge_model: 1 if the bridges name their model (the scene's model is
+ * "auto": the choice is per bridge). */
+static int per_bridge_model(const pendular_scene *s)
+{
+    return s->options.model && strcmp(s->options.model, "auto") == 0;
+}
+
+/* bound: append p's error_bound, or none (JSON: null; CSV: empty) where
+ * none is established. */
+static void bound(text *t, const pendular_scene_pair *p, const char *none)
+{
+    if (p->error_bound >= 0.0 && isfinite(p->error_bound)) num(t, p->error_bound);
+    else str(t, none);
+}
+
 /* done: the buffer as the result (NULL after a failure). */
 static char *done(text *t, size_t *len)
 {
@@ -56,7 +71,7 @@ char *pendular_scene_write_json(const pendular_scene *s, const pendular_scene_re
                                 double seconds, size_t *len)
 {
     text t = {NULL, 0, 0, 0, 0};
-    int visc = (r->effects & PENDULAR_EFFECT_VISCOUS) != 0;
+    int visc = (r->effects & PENDULAR_EFFECT_VISCOUS) != 0, models = per_bridge_model(s);
     str(&t, "{\"bridges\":[");
     for (size_t k = 0; k < r->n_pairs; k++) {
         const pendular_scene_pair *p = &r->pairs[k];
@@ -74,6 +89,12 @@ char *pendular_scene_write_json(const pendular_scene *s, const pendular_scene_re
             vec(&t, p->force_viscous, p->normal);
             str(&t, ",\"force_total\":");
             vec(&t, p->force + p->force_viscous, p->normal);
+        }
+        if (models) {
+            str(&t, ",\"model\":\"");
+            str(&t, p->model ? p->model : "auto");
+            str(&t, "\",\"error_bound\":");
+            bound(&t, p, "null");
         }
         str(&t, p->ruptured ? ",\"ruptured\":true}" : ",\"ruptured\":false}");
     }
@@ -122,10 +143,10 @@ char *pendular_scene_write_csv(const pendular_scene *s, const pendular_scene_res
                                size_t *len)
 {
     text t = {NULL, 0, 0, 0, 0};
-    int visc = (r->effects & PENDULAR_EFFECT_VISCOUS) != 0;
-    str(&t, visc ? "a,b,separation,contact,force_x,force_y,force_z,force_viscous_x,"
-                   "force_viscous_y,force_viscous_z,ruptured\n"
-                 : "a,b,separation,contact,force_x,force_y,force_z,ruptured\n");
+    int visc = (r->effects & PENDULAR_EFFECT_VISCOUS) != 0, models = per_bridge_model(s);
+    str(&t, "a,b,separation,contact,force_x,force_y,force_z");
+    str(&t, visc ? ",force_viscous_x,force_viscous_y,force_viscous_z" : "");
+    str(&t, models ? ",model,error_bound,ruptured\n" : ",ruptured\n");
     for (size_t k = 0; k < r->n_pairs; k++) {
         const pendular_scene_pair *p = &r->pairs[k];
         integer(&t, s->particles[p->a].id);
@@ -141,6 +162,12 @@ char *pendular_scene_write_csv(const pendular_scene *s, const pendular_scene_res
         for (int q = 0; visc && q < 3; q++) {
             str(&t, ",");
             num(&t, p->force_viscous * p->normal[q]);
+        }
+        if (models) {
+            str(&t, ",");
+            str(&t, p->model ? p->model : "auto");
+            str(&t, ",");
+            bound(&t, p, "");
         }
         str(&t, p->ruptured ? ",true\n" : ",false\n");
     }

@@ -391,6 +391,51 @@ static void test_fast_path(void **state)
     free(p);
 }
 
+/* Model auto chooses per bridge: each bridge names the model pendular_force
+ * chooses for its pair (same_as_full_path), its force is that model's when
+ * asked for by name, its bound is within max_error, and one scene holds
+ * bridges of several models. */
+static void test_auto_per_bridge(void **state)
+{
+    (void)state;
+    size_t n = 120;
+    pendular_particle *p = random_particles(n, 1e-4, 0.3, 1, 5);
+    pendular_scene s = base_scene(p, n, 4e-15);
+    s.options.model = "auto";
+    s.options.max_error = 0.1;
+    assert_true(same_as_full_path(&s) > n / 4);
+    pendular_scene_result r;
+    run(&s, &r);
+    const char *seen[8] = {NULL};
+    size_t kinds = 0;
+    for (size_t k = 0; k < r.n_pairs; k++) {
+        const pendular_scene_pair *q = &r.pairs[k];
+        assert_true(q->error_bound >= 0 && q->error_bound <= 0.1);
+        pendular_case c = {p[q->a].radius, p[q->b].radius, fmax(q->separation, 0), 4e-15,
+                           angle_of(&s, q->a), angle_of(&s, q->b), 0.072};
+        pendular_options o = pendular_options_default();
+        o.model = q->model;
+        pendular_result one;
+        assert_int_equal(pendular_force(&c, &o, &one), PENDULAR_OK);
+        if (!(one.force == q->force)) fail_msg("bridge %zu (%s): %.17g, by name %.17g", k, q->model,
+                                               q->force, one.force);
+        size_t j = 0;
+        while (j < kinds && strcmp(seen[j], q->model) != 0) j++;
+        if (j == kinds && kinds < 8) seen[kinds++] = q->model;
+    }
+    if (kinds < 2) fail_msg("auto chose only %s", kinds ? seen[0] : "nothing");
+    pendular_scene_free(&r);
+    /* a model by name: every bridge names it, no bound computed */
+    s.options.model = "willett";
+    run(&s, &r);
+    for (size_t k = 0; k < r.n_pairs; k++) {
+        assert_string_equal(r.pairs[k].model, "willett");
+        assert_true(r.pairs[k].error_bound == -1);
+    }
+    pendular_scene_free(&r);
+    free(p);
+}
+
 /* expect_error: the scene fails with status st naming field. */
 static void expect_error(const pendular_scene *s, pendular_status st, const char *field)
 {
@@ -512,6 +557,7 @@ int main(void)
         cmocka_unit_test(test_motion_viscous_hysteresis),
         cmocka_unit_test(test_callback),
         cmocka_unit_test(test_fast_path),
+        cmocka_unit_test(test_auto_per_bridge),
         cmocka_unit_test(test_bad_scenes),
         cmocka_unit_test(test_empty),
         cmocka_unit_test(test_ten_thousand),

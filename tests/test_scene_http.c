@@ -2,7 +2,8 @@
  * test_scene_http.c — POST /scene on a running pendulard: a bridge's force
  * equals POST /force for the same pair, bit for bit (one solve path); the
  * net forces sum to zero; a repeated scene is served from the cache; CSV
- * with Accept: text/csv; bad scenes name the element at fault (400); the
+ * with Accept: text/csv; under model auto each bridge names /force's choice
+ * of model and its error_bound (JSON and CSV); bad scenes name the element at fault (400); the
  * particle limit (400) and the body limit of its own (413); the viscous
  * fields only with the viscous effect.
  */
@@ -65,6 +66,34 @@ static json_t *particle(json_t *body, long long id)
     return NULL;
 }
 
+/* pair_request: the /force request of bridge b of the scene in (its gap,
+ * radii, angles; "model": model unless NULL) into body; the centre line in
+ * d[] and its length in *dist; *contact its contact flag. */
+static void pair_request(json_t *in, json_t *b, const char *model, char *body, size_t n,
+                         double d[3], double *dist, int *contact)
+{
+    json_t *pa = particle(in, json_integer_value(json_object_get(b, "a")));
+    json_t *pb = particle(in, json_integer_value(json_object_get(b, "b")));
+    json_t *xa = json_object_get(pa, "position"), *xb = json_object_get(pb, "position");
+    *dist = 0;
+    for (size_t q = 0; q < 3; q++) {
+        d[q] = number_in(xb, q) - number_in(xa, q);
+        *dist += d[q] * d[q];
+    }
+    *dist = sqrt(*dist);
+    double ra = jnum(pa, "radius"), rb = jnum(pb, "radius");
+    double gap = *dist - ra - rb;
+    assert_rel(jnum(b, "separation"), gap, 1e-12);
+    *contact = json_is_true(json_object_get(b, "contact"));
+    double ta = json_object_get(pa, "contact_angle") ? jnum(pa, "contact_angle") : 15;
+    double tb = json_object_get(pb, "contact_angle") ? jnum(pb, "contact_angle") : 15;
+    snprintf(body, n,
+             "{\"radius_a\":%.17g,\"radius_b\":%.17g,\"separation\":%.17g,\"volume\":2e-12,"
+             "\"contact_angle_a\":%.17g,\"contact_angle_b\":%.17g,\"surface_tension\":0.072%s%s%s}",
+             ra, rb, gap > 0 ? gap : 0.0, ta, tb, model ? ",\"model\":\"" : "", model ? model : "",
+             model ? "\"" : "");
+}
+
 /* Each bridge's force is /force's for the pair, along the centre line;
  * the net forces sum to zero; a repeat is all cache hits. */
 static void test_scene_matches_force(void **state)
@@ -79,26 +108,11 @@ static void test_scene_matches_force(void **state)
     int contacts = 0;
     for (size_t k = 0; k < json_array_size(br); k++) {
         json_t *b = json_array_get(br, k);
-        json_t *pa = particle(in, json_integer_value(json_object_get(b, "a")));
-        json_t *pb = particle(in, json_integer_value(json_object_get(b, "b")));
-        json_t *xa = json_object_get(pa, "position"), *xb = json_object_get(pb, "position");
-        double d[3], dist = 0;
-        for (size_t q = 0; q < 3; q++) {
-            d[q] = number_in(xb, q) - number_in(xa, q);
-            dist += d[q] * d[q];
-        }
-        dist = sqrt(dist);
-        double ra = jnum(pa, "radius"), rb = jnum(pb, "radius");
-        double gap = dist - ra - rb;
-        assert_rel(jnum(b, "separation"), gap, 1e-12);
-        contacts += json_is_true(json_object_get(b, "contact"));
-        double ta = json_object_get(pa, "contact_angle") ? jnum(pa, "contact_angle") : 15;
-        double tb = json_object_get(pb, "contact_angle") ? jnum(pb, "contact_angle") : 15;
         char body[512];
-        snprintf(body, sizeof body,
-                 "{\"radius_a\":%.17g,\"radius_b\":%.17g,\"separation\":%.17g,\"volume\":2e-12,"
-                 "\"contact_angle_a\":%.17g,\"contact_angle_b\":%.17g,\"surface_tension\":0.072}",
-                 ra, rb, gap > 0 ? gap : 0.0, ta, tb);
+        double d[3], dist;
+        int contact;
+        pair_request(in, b, NULL, body, sizeof body, d, &dist, &contact);
+        contacts += contact;
         json_t *f = srv_post_json(&srv, "/force", body, &st);
         assert_int_equal(st, 200);
         json_t *fv = json_object_get(b, "force");
@@ -106,6 +120,7 @@ static void test_scene_matches_force(void **state)
             assert_true(bits_equal(number_in(fv, q), jnum(f, "force") * (d[q] / dist)));
         json_decref(f);
         assert_null(json_object_get(b, "force_viscous"));
+        assert_null(json_object_get(b, "model")); /* a model by name: not per bridge */
     }
     assert_int_equal(contacts, 2); /* particles 1 and 7, 3 and 6 overlap */
     double sum[3] = {0, 0, 0}, mag = 0;
@@ -132,6 +147,46 @@ static void test_scene_matches_force(void **state)
     json_decref(again);
     json_decref(r);
     json_decref(in);
+}
+
+/* Under model auto each bridge names the model /force chooses for its pair
+ * and that model's error_bound, and has its force; CSV has both columns. */
+static void test_scene_auto(void **state)
+{
+    (void)state;
+    long st;
+    char doc[sizeof scene_body + 32];
+    snprintf(doc, sizeof doc, "{\"model\":\"auto\",%s", scene_body + 1);
+    json_t *in = json_loads(doc, 0, NULL);
+    json_t *r = srv_post_json(&srv, "/scene", doc, &st);
+    assert_int_equal(st, 200);
+    json_t *br = json_object_get(r, "bridges");
+    assert_true(json_array_size(br) >= 5);
+    for (size_t k = 0; k < json_array_size(br); k++) {
+        json_t *b = json_array_get(br, k);
+        char body[512];
+        double d[3], dist;
+        int contact;
+        pair_request(in, b, "auto", body, sizeof body, d, &dist, &contact);
+        json_t *f = srv_post_json(&srv, "/force", body, &st);
+        assert_int_equal(st, 200);
+        assert_string_equal(json_string_value(json_object_get(b, "model")),
+                            json_string_value(json_object_get(f, "model")));
+        assert_true(bits_equal(jnum(b, "error_bound"), jnum(f, "error_bound")));
+        json_t *fv = json_object_get(b, "force");
+        for (size_t q = 0; q < 3; q++)
+            assert_true(bits_equal(number_in(fv, q), jnum(f, "force") * (d[q] / dist)));
+        json_decref(f);
+    }
+    assert_string_equal(json_string_value(json_object_get(r, "model")), "auto");
+    json_decref(r);
+    json_decref(in);
+    http_resp h;
+    assert_int_equal(srv_request(&srv, "POST", "/scene", doc, NULL, "text/csv", &h), 0);
+    assert_int_equal(h.status, 200);
+    const char *head = "a,b,separation,contact,force_x,force_y,force_z,model,error_bound,ruptured\n";
+    assert_true(strncmp(h.body, head, strlen(head)) == 0);
+    free(h.body);
 }
 
 /* Accept: text/csv gives the bridges as CSV. */
@@ -242,6 +297,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_scene_matches_force),
         cmocka_unit_test(test_scene_csv),
+        cmocka_unit_test(test_scene_auto),
         cmocka_unit_test(test_bad_scenes),
         cmocka_unit_test(test_scene_viscous),
     };

@@ -200,12 +200,63 @@ static void test_write(void **state)
     pendular_scene_input_free(&in);
 }
 
+/* Under model auto each bridge names its model and error_bound, in the
+ * JSON and in two more CSV columns; by name, neither. */
+static void test_write_auto(void **state)
+{
+    (void)state;
+    pendular_scene_input in;
+    read_ok(scene3, &in);
+    in.scene.options.model = "auto";
+    /* max_error is read (a top-level field) */
+    char text[1024];
+    snprintf(text, sizeof text, "{\"max_error\":0.05,%s", scene3 + 1);
+    pendular_scene_input in2;
+    read_ok(text, &in2);
+    assert_true(in2.scene.options.max_error == 0.05);
+    pendular_scene_input_free(&in2);
+    pendular_scene_result r;
+    assert_int_equal(pendular_scene_run(&in.scene, NULL, NULL, &r), PENDULAR_OK);
+    size_t len;
+    char *body = pendular_scene_write_json(&in.scene, &r, 0, &len);
+    json_t *doc = json_loads(body, 0, NULL);
+    assert_non_null(doc);
+    json_t *br = json_object_get(doc, "bridges");
+    assert_int_equal(json_array_size(br), 2);
+    for (size_t k = 0; k < 2; k++) {
+        json_t *b = json_array_get(br, k);
+        assert_string_equal(json_string_value(json_object_get(b, "model")), r.pairs[k].model);
+        assert_true(r.pairs[k].error_bound > 0);
+        assert_true(number_at(b, "error_bound") == r.pairs[k].error_bound);
+    }
+    assert_string_equal(json_string_value(json_object_get(doc, "model")), "auto");
+    json_decref(doc);
+    free(body);
+    char *csv = pendular_scene_write_csv(&in.scene, &r, &len);
+    const char *h = "a,b,separation,contact,force_x,force_y,force_z,force_viscous_x,"
+                    "force_viscous_y,force_viscous_z,model,error_bound,ruptured\n";
+    assert_true(strncmp(csv, h, strlen(h)) == 0);
+    char want[128];
+    snprintf(want, sizeof want, ",%s,%.17g,false\n", r.pairs[0].model, r.pairs[0].error_bound);
+    assert_non_null(strstr(csv, want));
+    free(csv);
+    pendular_scene_free(&r);
+    in.scene.options.model = "toroidal";
+    assert_int_equal(pendular_scene_run(&in.scene, NULL, NULL, &r), PENDULAR_OK);
+    body = pendular_scene_write_json(&in.scene, &r, 0, &len);
+    assert_null(strstr(body, "error_bound"));
+    free(body);
+    pendular_scene_free(&r);
+    pendular_scene_input_free(&in);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_read),
         cmocka_unit_test(test_bad_documents),
         cmocka_unit_test(test_write),
+        cmocka_unit_test(test_write_auto),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
