@@ -231,5 +231,5 @@ int pd_input_same(const pendular_input *a, const pendular_input *b)
            same_double(da->contact_angle_receding_b, db->contact_angle_receding_b) &&
            da->motion == db->motion && same_double(da->viscosity, db->viscosity) &&
            same_double(da->relative_velocity, db->relative_velocity) &&
-           same_double(da->min_gap, db->min_gap);
+           same_double(da->min_gap, db->min_gap) && da->bridge == db->bridge;
 }
