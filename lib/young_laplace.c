@@ -59,6 +59,10 @@
 #include <stddef.h>
 
 #include "dense.h"
+#ifdef YLDEBUG
+#include <stdio.h>
+#endif
+#include "torus.h"
 #include "young_laplace.h"
 
 /* yl_setup: fill the problem context of nc at tolerance tol. */
@@ -79,6 +83,43 @@ static void yl_setup(yl_ctx *c, const pendular_ncase *nc, const pendular_options
     c->stopped = 0;
     c->max_shots = YL_MAX_SHOTS;
     c->engulfed = 0;
+    c->vmax = 0;
+}
+
+/* yl_guess_torus: a start z = (psi, P, s) from the toroidal bridge of c's
+ * target (torus.h: the whole family, concave, flat and convex): its filling
+ * angle, the arc's length between the contact lines (the chord over
+ * sinc(turn/2)), and P the toroidal pressure at the section where the
+ * model takes its force (torus_force_section).  Returns 0, or -1 where the
+ * toroidal family holds no bridge of this volume. */
+static int yl_guess_torus(const yl_ctx *c, double *z)
+{
+    pendular_ncase nc = {c->r, c->dt, c->vt, c->ta / PENDULAR_DEG, c->tb / PENDULAR_DEG};
+    torus_setup ts;
+    torus_bridge b;
+    int evals = 0;
+    torus_family_init(&ts, &nc);
+    if (torus_bridge_solve(&ts, c->vt, 1e-12, 200, 0.0, &b, &evals, NULL) != PENDULAR_OK)
+        return -1;
+    double r = c->r, ya = b.spsi, yb = r * b.schi;
+    double dx = c->dt + b.hA + b.hB, dy = yb - ya, ch = sqrt(dx * dx + dy * dy);
+    double h = 0.5 * b.turn;
+    double S = fabs(h) < 1e-4 ? ch : (fabs(sin(h)) > 0.1 ? ch * h / sin(h) : b.turn / b.kappa);
+    if (!(S > 0 && isfinite(S) && ya > 0 && yb > 0)) return -1;
+    z[0] = b.psi;
+    pendular_nresult tr = {0};
+    torus_force_section(&ts, &b, &tr);
+    z[1] = tr.pressure;
+    z[2] = S;
+    return 0;
+}
+
+/* yl_engulfs: set c->engulfed when the bridge s has a filling angle within
+ * YL_ENGULF of pi (2: on sphere b, 1: on sphere a). */
+static void yl_engulfs(yl_ctx *c, const yl_shot *s)
+{
+    if (s->chi > M_PI - YL_ENGULF) c->engulfed = 2;
+    else if (s->psi > M_PI - YL_ENGULF) c->engulfed = 1;
 }
 
 /* yl_grow: the stable bridge at contact (d = 0) holding c->vt, by
@@ -86,10 +127,12 @@ static void yl_setup(yl_ctx *c, const pendular_ncase *nc, const pendular_options
  * small enough for the cold guess (from c->vt down by factors of 100), then
  * steps up in V (a factor of 4 at most, halved in log on failure), each
  * predicted by extrapolating (ln psi, P, ln s) in ln V from the last two
- * bridges.  c->dt is 0 on entry.  Returns 0 with *s and z (psi, P, s), or
- * -1.  When the family stops short of c->vt with a filling angle within
- * YL_ENGULF of pi (the contact line has reached the sphere's far pole: the
- * liquid engulfs it), sets c->engulfed to 1 (sphere a) or 2 (sphere b). */
+ * bridges.  c->dt is 0 on entry.  Returns 0 with *s and z (psi, P, s); -2
+ * when the steps stop short of c->vt, with *s and z the last bridge reached
+ * (c->vt restored); or -1 when no start was found.  When the family stops
+ * short of c->vt with a filling angle within YL_ENGULF of pi (the contact
+ * line has reached the sphere's far pole: the liquid engulfs it), sets
+ * c->engulfed to 1 (sphere a) or 2 (sphere b). */
 static int yl_grow(yl_ctx *c, double *z, yl_shot *s)
 {
     double vt = c->vt, v = vt, zp[3] = {0}, vp = 0;
@@ -134,17 +177,47 @@ static int yl_grow(yl_ctx *c, double *z, yl_shot *s)
     }
     c->vt = vt;
     if (v >= vt) return 0;
-    if (s->chi > M_PI - YL_ENGULF) c->engulfed = 2;
-    else if (s->psi > M_PI - YL_ENGULF) c->engulfed = 1;
-    return -1;
+    yl_engulfs(c, s);
+    return -2;
+}
+
+/* yl_contact: the stable bridge at contact (c->dt = 0) holding c->vt: by
+ * yl_grow, and where its steps stop short, by pseudo-arclength continuation
+ * in V from the last bridge they reached (yl_walk_v), which passes turns of
+ * the family in (psi, P, s) and stops at a fold in V.  Returns 0 with *s and
+ * z; PENDULAR_ENOBRIDGE with c->vmax set when the bridges at contact lose
+ * stability below c->vt (a fold in V); -1 otherwise (c->engulfed set when
+ * the family was seen to reach a sphere's far pole). */
+static int yl_contact(yl_ctx *c, double *z, yl_shot *s)
+{
+    int rc = yl_grow(c, z, s);
+    if (rc != -2 || c->engulfed) return rc == 0 ? 0 : -1;
+    double vmax = 0;
+    yl_shot t = *s;
+    rc = yl_walk_v(c, &t, &vmax);
+    if (rc == PENDULAR_ENOBRIDGE) {
+        c->vmax = vmax;
+        return rc;
+    }
+    if (rc != 0) {
+        yl_engulfs(c, &t);
+        return -1;
+    }
+    *s = t;
+    z[0] = t.psi;
+    z[1] = t.P;
+    z[2] = t.s;
+    return 0;
 }
 
 /* yl_turn: the stable bridge at contact (c->dt = 0) holding c->vt when the
  * contact angles are too large for yl_grow's cold starts: the bridge at
- * angles min(theta, YL_TURN_FROM) by yl_grow, then continuation in the
+ * angles min(theta, YL_TURN_FROM) by yl_contact, then continuation in the
  * angles (both along one straight line to the target, steps of at most an
- * eighth, halved on failure) by 3-D Newton from the previous bridge,
- * keeping only stable ones.  Returns 0 with *s and z, or -1 (c's angles
+ * eighth, halved on failure) by 3-D Newton from the secant through the last
+ * two bridges or from the last bridge (first the one that worked last; the
+ * secant only where it keeps psi and s within a factor of two; at most 8
+ * iterations each, then the step is halved; grown by 1.5 after a success), keeping only stable ones.  Returns 0 with *s and z, or -1 (c's angles
  * restored either way). */
 static int yl_turn(yl_ctx *c, double *z, yl_shot *s)
 {
@@ -153,19 +226,41 @@ static int yl_turn(yl_ctx *c, double *z, yl_shot *s)
     if (a0 == ta && b0 == tb) return -1;
     c->ta = a0;
     c->tb = b0;
-    int rc = yl_grow(c, z, s);
+    int rc = yl_contact(c, z, s) == 0 ? 0 : -1;
     c->engulfed = 0; /* at the start angles: says nothing of the target */
-    double t = 0, h = 0.125;
+    c->vmax = 0;
+    double t = 0, h = 0.125, tp = 0, zp[3] = {0};
+    int have_prev = 0, pred = 1; /* pred: the start that worked last */
     while (rc == 0 && t < 1) {
-        double tn = fmin(1.0, t + h), zn[3] = {z[0], z[1], z[2]};
+        double tn = fmin(1.0, t + h), zn[3];
         yl_shot u;
         c->ta = a0 + tn * (ta - a0);
         c->tb = b0 + tn * (tb - b0);
-        if (yl_newton3(c, zn, &u) == 0 && yl_stable(&u)) {
-            for (int i = 0; i < 3; i++) z[i] = zn[i];
+        /* a step that needs many iterations is better halved */
+        int maxit = c->maxit, ok = 0;
+        if (c->maxit > 8) c->maxit = 8;
+        for (int k = 0; k < 2 && !ok; k++) {
+            int use = k == 0 ? pred : !pred;
+            if (use && !have_prev) continue;
+            for (int i = 0; i < 3; i++) /* secant predictor, or the last bridge */
+                zn[i] = use ? z[i] + (tn - t) / (t - tp) * (z[i] - zp[i]) : z[i];
+            if (!(zn[0] > 0.5 * z[0] && zn[0] < 2.0 * z[0] && zn[2] > 0.5 * z[2] &&
+                  zn[2] < 2.0 * z[2]))
+                continue;
+            ok = yl_newton3(c, zn, &u) == 0 && yl_stable(&u);
+            if (ok) pred = use;
+        }
+        c->maxit = maxit;
+#ifdef YLDEBUG
+        fprintf(stderr, "turn t=%g tn=%g ok=%d pred=%d z=%g %g %g shots=%d\n", t, tn, ok, pred, zn[0], zn[1], zn[2], c->shots);
+#endif
+        if (ok) {
+            for (int i = 0; i < 3; i++) { zp[i] = z[i]; z[i] = zn[i]; }
+            tp = t;
+            have_prev = 1;
             *s = u;
             t = tn;
-            h = fmin(2.0 * h, 0.125);
+            h = fmin(1.5 * h, 0.125);
         } else if ((h *= 0.5) < 1e-3) {
             rc = -1;
         }
@@ -177,13 +272,15 @@ static int yl_turn(yl_ctx *c, double *z, yl_shot *s)
 
 /* yl_find: the stable bridge of c's target.  Tries 2-D Newton with the
  * event shot from the warm state (a tangent predictor along d), then from
- * the cold guess; then 3-D Newton from the cold guess; keeping a result only
- * if it is on the stable branch.  Otherwise the robust path: the bridge at
- * contact by continuation in volume (yl_grow; where that fails at large
- * angles, at angles of at most YL_TURN_FROM and then continued in the
- * angles, yl_turn), then continuation in d along the curve of fixed volume
- * (yl_walk), polished by 3-D Newton.
- * Returns 0 with *s and z (psi, P, s), PENDULAR_ENOBRIDGE, or -1. */
+ * the cold guess; then 3-D Newton from the cold guess and from the toroidal
+ * bridge (yl_guess_torus); keeping a result only if it is on the stable
+ * branch.  Otherwise the robust path: the bridge at contact by continuation
+ * in volume (yl_contact; where that fails at large angles, at angles of at
+ * most YL_TURN_FROM and then continued in the angles, yl_turn), then
+ * continuation in d along the curve of fixed volume (yl_walk), polished by
+ * 3-D Newton.  Returns 0 with *s and z (psi, P, s), PENDULAR_ENOBRIDGE (no
+ * stable bridge at this separation; or, with c->vmax set, none at contact),
+ * or -1 (c->engulfed set when the liquid engulfs a sphere). */
 static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *s)
 {
     if (warm && isfinite(warm->state[0]) && warm->state[0] > 0 && warm->state[0] < M_PI &&
@@ -202,12 +299,14 @@ static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *
     if (yl_newton(c, z, s) == 0 && yl_stable(s)) { z[2] = s->s; return 0; }
     yl_guess3(c, z);
     if (yl_newton3(c, z, s) == 0 && yl_stable(s)) return 0;
+    if (yl_guess_torus(c, z) == 0 && yl_newton3(c, z, s) == 0 && yl_stable(s)) return 0;
     /* the robust path */
     double dt = c->dt, dmax;
     c->dt = 0;
-    int rc = yl_grow(c, z, s);
-    if (rc != 0 && !c->engulfed) rc = yl_turn(c, z, s);
+    int rc = yl_contact(c, z, s);
+    if (rc == -1 && !c->engulfed) rc = yl_turn(c, z, s);
     c->dt = dt;
+    if (rc == PENDULAR_ENOBRIDGE) return rc;
     if (rc != 0) return -1;
     if (dt == 0) return 0;
     rc = yl_walk(c, s, &dmax);
@@ -223,6 +322,24 @@ static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *
         *s = t;
     }
     return 0;
+}
+
+/* yl_fail_contact: the no-bridge error when no stable bridge at contact
+ * holds nc's volume: the liquid engulfs a sphere (c->engulfed), or the
+ * bridges at contact lose stability at the largest volume c->vmax below it
+ * (a fold in V; beyond it the liquid cannot stay a bridge). */
+static pendular_status yl_fail_contact(const yl_ctx *c, const pendular_ncase *nc,
+                                       pendular_error *err)
+{
+    if (c->engulfed)
+        return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
+                             "No Young-Laplace bridge of volume %g: at contact the liquid "
+                             "engulfs sphere %c (its contact line reaches the far pole).",
+                             nc->volume, c->engulfed == 1 ? 'a' : 'b');
+    return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
+                         "No stable Young-Laplace bridge of volume %g: at contact the "
+                         "bridges lose stability at volume %.6g (the largest they hold).",
+                         nc->volume, c->vmax);
 }
 
 /* yl_solve: the model's solve (see model.h).  Fills every field of *out that
@@ -248,11 +365,7 @@ static pendular_status yl_solve(const pendular_ncase *nc, const pendular_options
     yl_setup(&c, nc, o, tol);
     int rc = yl_find(&c, warm, z, &s);
     if (c.stopped) return pendular_fail_budget(err, o);
-    if (rc != 0 && c.engulfed)
-        return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
-                             "No Young-Laplace bridge of volume %g: at contact the liquid "
-                             "engulfs sphere %c (its contact line reaches the far pole).",
-                             nc->volume, c.engulfed == 1 ? 'a' : 'b');
+    if (rc != 0 && (c.engulfed || c.vmax > 0)) return yl_fail_contact(&c, nc, err);
     if (rc == PENDULAR_ENOBRIDGE)
         return pendular_fail(err, PENDULAR_ENOBRIDGE, "separation",
                              "No stable Young-Laplace bridge of volume %g exists at "
@@ -318,11 +431,7 @@ static pendular_status yl_limit(const pendular_ncase *nc, const pendular_options
     int found = yl_find(&c, NULL, z, &s);
     if (c.stopped) return pendular_fail_budget(err, o);
     if (found != 0) {
-        if (c.engulfed)
-            return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
-                                 "No Young-Laplace bridge of volume %g: at contact the liquid "
-                                 "engulfs sphere %c (its contact line reaches the far pole).",
-                                 nc->volume, c.engulfed == 1 ? 'a' : 'b');
+        if (c.engulfed || c.vmax > 0) return yl_fail_contact(&c, nc, err);
         return pendular_fail(err, PENDULAR_EMAXITER, NULL,
                              "The Young-Laplace bridge at contact did not converge (%d shots).",
                              c.shots);

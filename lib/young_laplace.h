@@ -34,6 +34,9 @@ typedef struct {
     int max_shots;     /* shots allowed: yl_integrate fails beyond */
     int engulfed;      /* set by the volume continuation: 1 or 2 when the
                           liquid engulfs sphere a or b before the target */
+    double vmax;       /* set by the volume continuation when the bridges at
+                          contact lose stability (a fold in V) below the
+                          target: the largest stable volume; else 0 */
 } yl_ctx;
 
 /* The outcome of one shot from (psi, P), ended at arclength s. */
@@ -99,5 +102,11 @@ void yl_guess3(yl_ctx *c, double *z);
  * the stability limit (PENDULAR_ENOBRIDGE); *dmax receives the largest
  * stable d found.  -1 if the walk failed. */
 int yl_walk(yl_ctx *c, yl_shot *s, double *dmax);
+
+/* yl_walk_v: the same continuation along the curve of fixed separation
+ * c->dt towards rising V, to the target c->vt (0, *s that bridge) or to the
+ * stability limit in V, a fold of the volume (PENDULAR_ENOBRIDGE); *vmax
+ * receives the largest stable V found.  -1 if the walk failed. */
+int yl_walk_v(yl_ctx *c, yl_shot *s, double *vmax);
 
 #endif

@@ -80,14 +80,16 @@ static double yl_res3(const yl_ctx *c, const yl_shot *s)
  * most a factor of two per step, and the step is halved until the shot
  * succeeds and the scaled residual (yl_res3) decreases; given up after twenty
  * steps in a row that cut it by less than 10 %.  Converged when the
- * step changes F by less than tol/20 and s by less than tol relative.
+ * step changes F by less than tol/20 and s by less than tol relative, or
+ * after four steps in a row with the residual at the noise floor (below
+ * 1e-3 tol).
  * Returns 0 with *s and *z, or -1. */
 int yl_newton3(yl_ctx *c, double *z, yl_shot *s)
 {
     double psi = z[0], P = z[1], se = z[2];
     if (yl_integrate(c, psi, P, se, s) != 0) return -1;
     double res = yl_res3(c, s);
-    int stall = 0;
+    int stall = 0, nfloor = 0;
     for (int it = 0; it < c->maxit; it++) {
         double rhs[3] = {-(s->d - c->dt), -(s->V - c->vt), -s->g}, dz[3];
         if (dense_solve(3, &s->J[0][0], rhs, dz) != 0) return -1;
@@ -122,6 +124,16 @@ int yl_newton3(yl_ctx *c, double *z, yl_shot *s)
         P += lam * dz[1];
         se += lam * dz[2];
         *s = t;
+        /* at the noise floor: four steps in a row with the scaled residual
+           below 1e-3 tol, where the steps are roundoff (the positions are
+           ~1 in absolute terms) and need not shrink below tol/20 in F */
+        nfloor = res <= 1e-3 * c->tol ? nfloor + 1 : 0;
+        if (nfloor >= 4) {
+            z[0] = psi;
+            z[1] = P;
+            z[2] = se;
+            return 0;
+        }
     }
     return -1;
 }

@@ -222,7 +222,9 @@ int yl_integrate(yl_ctx *c, double psi, double P, double s_end, yl_shot *out)
         }
         for (int i = 0; i < NS; i++) { u[i] = un[i]; k[i] = kn[i]; }
         s += taken;
-        if (s > YL_S_MAX || u[2] > M_PI || u[2] < -M_PI || u[0] > 4.0 + 2.0 * c->r)
+        /* on a bridge phi runs from psi + theta_a - pi/2 to pi/2 - theta_b -
+           chi, inside (-3 pi/2, 3 pi/2); past 2 pi the profile has curled */
+        if (s > YL_S_MAX || u[2] > 2.0 * M_PI || u[2] < -2.0 * M_PI || u[0] > 4.0 + 2.0 * c->r)
             return -1;
     }
     return -1;
