@@ -84,6 +84,7 @@ static void yl_setup(yl_ctx *c, const pendular_ncase *nc, const pendular_options
     c->max_shots = YL_MAX_SHOTS;
     c->engulfed = 0;
     c->vmax = 0;
+    c->vmax_at = 0;
 }
 
 /* yl_guess_torus: a start z = (psi, P, s) from the toroidal bridge of c's
@@ -187,7 +188,8 @@ static int yl_grow(yl_ctx *c, double *z, yl_shot *s)
  * the family in (psi, P, s) and stops at a fold in V.  Returns 0 with *s and
  * z; PENDULAR_ENOBRIDGE with c->vmax set when the bridges at contact lose
  * stability below c->vt (a fold in V); -1 otherwise (c->engulfed set when
- * the family was seen to reach a sphere's far pole). */
+ * the family was seen to reach a sphere's far pole).  When c->engulfed or
+ * c->vmax is set, *s is the last stable bridge at contact reached. */
 static int yl_contact(yl_ctx *c, double *z, yl_shot *s)
 {
     int rc = yl_grow(c, z, s);
@@ -197,10 +199,12 @@ static int yl_contact(yl_ctx *c, double *z, yl_shot *s)
     rc = yl_walk_v(c, &t, &vmax);
     if (rc == PENDULAR_ENOBRIDGE) {
         c->vmax = vmax;
+        *s = t;
         return rc;
     }
     if (rc != 0) {
         yl_engulfs(c, &t);
+        *s = t;
         return -1;
     }
     *s = t;
@@ -217,8 +221,11 @@ static int yl_contact(yl_ctx *c, double *z, yl_shot *s)
  * eighth, halved on failure) by 3-D Newton from the secant through the last
  * two bridges or from the last bridge (first the one that worked last; the
  * secant only where it keeps psi and s within a factor of two; at most 8
- * iterations each, then the step is halved; grown by 1.5 after a success), keeping only stable ones.  Returns 0 with *s and z, or -1 (c's angles
- * restored either way). */
+ * iterations each, then the step is halved; grown by 1.5 after a
+ * success), keeping only stable ones.  Returns 0 with *s and z, or -1 (c's
+ * angles restored either way; c->engulfed set when the steps stopped with
+ * a filling angle within YL_ENGULF of pi: on the way to the target angles
+ * the liquid engulfs that sphere). */
 static int yl_turn(yl_ctx *c, double *z, yl_shot *s)
 {
     double ta = c->ta, tb = c->tb;
@@ -263,11 +270,38 @@ static int yl_turn(yl_ctx *c, double *z, yl_shot *s)
             h = fmin(1.5 * h, 0.125);
         } else if ((h *= 0.5) < 1e-3) {
             rc = -1;
+            /* stopped with a contact line at a far pole: on the way to the
+               target angles the liquid engulfs that sphere */
+            yl_engulfs(c, s);
         }
     }
     c->ta = ta;
     c->tb = tb;
     return rc;
+}
+
+/* yl_detour: the stable bridge of c's target reached from the stable bridge
+ * *s at contact of a smaller volume (the last one before the bridges at
+ * contact engulfed a sphere or lost stability): continued in d at its own
+ * volume to c->dt (yl_walk), then in V at c->dt to c->vt (yl_walk_v).
+ * Returns 0 with *s; PENDULAR_ENOBRIDGE when the bridges at c->dt lose
+ * stability below c->vt (c->vmax and c->vmax_at set, c->engulfed cleared);
+ * -1 if either walk failed or the first ended at the stability limit. */
+static int yl_detour(yl_ctx *c, yl_shot *s)
+{
+    double vt = c->vt, dmax, vmax;
+    c->vt = s->V;
+    int rc = yl_walk(c, s, &dmax);
+    c->vt = vt;
+    if (rc != 0) return -1;
+    rc = yl_walk_v(c, s, &vmax);
+    if (rc == PENDULAR_ENOBRIDGE) {
+        c->vmax = vmax;
+        c->vmax_at = c->dt;
+        c->engulfed = 0;
+        return rc;
+    }
+    return rc == 0 ? 0 : -1;
 }
 
 /* yl_find: the stable bridge of c's target.  Tries 2-D Newton with the
@@ -303,14 +337,26 @@ static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *
     /* the robust path */
     double dt = c->dt, dmax;
     c->dt = 0;
-    int rc = yl_contact(c, z, s);
-    if (rc == -1 && !c->engulfed) rc = yl_turn(c, z, s);
+    int rc = yl_contact(c, z, s), turned = 0;
+    if (rc == -1 && !c->engulfed) {
+        rc = yl_turn(c, z, s);
+        turned = 1;
+    }
     c->dt = dt;
-    if (rc == PENDULAR_ENOBRIDGE) return rc;
-    if (rc != 0) return -1;
-    if (dt == 0) return 0;
-    rc = yl_walk(c, s, &dmax);
-    if (rc != 0) return rc;
+    if (rc != 0 && dt > 0 && !turned && (c->engulfed || c->vmax > 0)) {
+        /* no stable bridge of this volume at contact, but one may exist
+           apart: *s is the last one at contact (a smaller volume) */
+        int r2 = yl_detour(c, s);
+        if (r2 == PENDULAR_ENOBRIDGE) return r2;
+        if (r2 != 0) return rc;
+        rc = 0;
+    } else {
+        if (rc == PENDULAR_ENOBRIDGE) return rc;
+        if (rc != 0) return -1;
+        if (dt == 0) return 0;
+        rc = yl_walk(c, s, &dmax);
+        if (rc != 0) return rc;
+    }
     z[0] = s->psi;
     z[1] = s->P;
     z[2] = s->s;
@@ -326,8 +372,8 @@ static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *
 
 /* yl_fail_contact: the no-bridge error when no stable bridge at contact
  * holds nc's volume: the liquid engulfs a sphere (c->engulfed), or the
- * bridges at contact lose stability at the largest volume c->vmax below it
- * (a fold in V; beyond it the liquid cannot stay a bridge). */
+ * bridges at contact (or, with c->vmax_at set, at nc's separation) lose
+ * stability at the largest volume c->vmax below it (a fold in V). */
 static pendular_status yl_fail_contact(const yl_ctx *c, const pendular_ncase *nc,
                                        pendular_error *err)
 {
@@ -336,6 +382,11 @@ static pendular_status yl_fail_contact(const yl_ctx *c, const pendular_ncase *nc
                              "No Young-Laplace bridge of volume %g: at contact the liquid "
                              "engulfs sphere %c (its contact line reaches the far pole).",
                              nc->volume, c->engulfed == 1 ? 'a' : 'b');
+    if (c->vmax_at > 0)
+        return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
+                             "No stable Young-Laplace bridge of volume %g: at separation %g "
+                             "the bridges lose stability at volume %.6g (the largest they "
+                             "hold).", nc->volume, nc->separation, c->vmax);
     return pendular_fail(err, PENDULAR_ENOBRIDGE, "volume",
                          "No stable Young-Laplace bridge of volume %g: at contact the "
                          "bridges lose stability at volume %.6g (the largest they hold).",

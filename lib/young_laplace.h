@@ -37,6 +37,7 @@ typedef struct {
     double vmax;       /* set by the volume continuation when the bridges at
                           contact lose stability (a fold in V) below the
                           target: the largest stable volume; else 0 */
+    double vmax_at;    /* the separation of that fold when not at contact */
 } yl_ctx;
 
 /* The outcome of one shot from (psi, P), ended at arclength s. */

@@ -166,7 +166,9 @@ int yl_integrate(yl_ctx *c, double psi, double P, double s_end, yl_shot *out)
 {
     double u[NS] = {0}, k[NS], un[NS], kn[NS], ue[NS], fe[NS];
     double sp = sin(psi), cp = cos(psi);
-    double ell = sp; /* length scale of the bridge */
+    /* length scale of the bridge: its size sin(psi), but not much above b's
+       (r >= 0.1 never reaches the bound) */
+    double ell = fmin(sp, 10.0 * c->r);
     double sc[4], tl = 0;
     int fixed = s_end > 0;
     if (c->shots >= c->max_shots) return -1;
@@ -226,6 +228,9 @@ int yl_integrate(yl_ctx *c, double psi, double P, double s_end, yl_shot *out)
            chi, inside (-3 pi/2, 3 pi/2); past 2 pi the profile has curled */
         if (s > YL_S_MAX || u[2] > 2.0 * M_PI || u[2] < -2.0 * M_PI || u[0] > 4.0 + 2.0 * c->r)
             return -1;
+        /* an event shot this far past where b could sit (d > target + 10 (r +
+           sin psi)) has missed the bridge: it would only wander on */
+        if (!fixed && u[0] - 1.0 - 2.0 * c->r - c->dt > 10.0 * (c->r + sp)) return -1;
     }
     return -1;
 }
