@@ -59,9 +59,6 @@
 #include <stddef.h>
 
 #include "dense.h"
-#ifdef YLDEBUG
-#include <stdio.h>
-#endif
 #include "torus.h"
 #include "young_laplace.h"
 
@@ -258,9 +255,6 @@ static int yl_turn(yl_ctx *c, double *z, yl_shot *s)
             if (ok) pred = use;
         }
         c->maxit = maxit;
-#ifdef YLDEBUG
-        fprintf(stderr, "turn t=%g tn=%g ok=%d pred=%d z=%g %g %g shots=%d\n", t, tn, ok, pred, zn[0], zn[1], zn[2], c->shots);
-#endif
         if (ok) {
             for (int i = 0; i < 3; i++) { zp[i] = z[i]; z[i] = zn[i]; }
             tp = t;
