@@ -274,8 +274,9 @@ static pendular_status check_integer(const pendular_field *f, long long v, pendu
 /* choice_index: the index of name (n bytes) among f's choices, or -1. */
 static int choice_index(const pendular_field *f, const char *name, size_t n)
 {
-    for (size_t i = 0; f->choice(i); i++)
-        if (strncmp(f->choice(i), name, n) == 0 && f->choice(i)[n] == '\0') return (int)i;
+    const char *c;
+    for (size_t i = 0; (c = f->choice(i)) != NULL; i++)
+        if (strncmp(c, name, n) == 0 && c[n] == '\0') return (int)i;
     return -1;
 }
 
@@ -300,7 +301,8 @@ pendular_status pendular_field_check(const pendular_field *f, const void *base,
                                      pendular_error *err)
 {
     const void *p = slot(f, base);
-    if (f->kind == PENDULAR_NUMBER) return check_number(f, *(const double *)p, err);
+    if (f->kind == PENDULAR_NUMBER)
+        return number_ok(f, *(const double *)p) ? PENDULAR_OK : check_number(f, *(const double *)p, err);
     if (f->kind == PENDULAR_INTEGER) return check_integer(f, *(const int *)p, err);
     if (f->flags & PENDULAR_F_INDEX) {
         int k = *(const int *)p;

@@ -169,7 +169,8 @@ int torus_geometry(const torus_setup *s, double delta, torus_geom *g)
  * are sin a, cos a.  Both are odd, ~ a/6 and a/10: below |a| = 0.01 their
  * Taylor series (to a^7, the next term below 1e-16 relative) replace the
  * cancelling closed forms. */
-static void seg_GE(double a, double sa, double ca, double *G, double *dG, double *E, double *dE)
+static void seg_GE(double a, double sa, double ca, double is, double *G, double *dG, double *E,
+                   double *dE)
 {
     double a2 = a * a;
     if (fabs(a) < 0.01) {
@@ -180,12 +181,13 @@ static void seg_GE(double a, double sa, double ca, double *G, double *dG, double
         return;
     }
     double u = 2.0 * a - 2.0 * sa * ca; /* 2a - sin 2a */
-    double s2 = sa * sa, s3 = s2 * sa;
-    *G = u / (8.0 * s2);
-    *dG = 0.5 - u * ca / (4.0 * s3);
-    double q = 4.0 * s3 / (3.0 * u), dq = -4.0 * s2 * (4.0 * s3 - 3.0 * ca * u) / (3.0 * u * u);
-    *E = (q - ca) / (2.0 * sa);
-    *dE = (dq + sa) / (2.0 * sa) - *E * ca / sa;
+    double iu = 1.0 / u; /* the only division (is = 1/sa comes from the caller) */
+    double s2 = sa * sa, s3 = s2 * sa, is2 = is * is;
+    *G = 0.125 * u * is2;
+    *dG = 0.5 - 0.25 * u * ca * is2 * is;
+    double q = (4.0 / 3.0) * s3 * iu, dq = -(4.0 / 3.0) * s2 * (4.0 * s3 - 3.0 * ca * u) * iu * iu;
+    *E = 0.5 * (q - ca) * is;
+    *dE = 0.5 * (dq + sa) * is - *E * ca * is;
 }
 
 static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, int want_dv,
@@ -208,8 +210,9 @@ static double half_turning(const torus_bridge *prev, double sa, double ca)
         double sd = sa * prev->chalf - ca * prev->shalf, cd = ca * prev->chalf + sa * prev->shalf;
         if (cd > 0.0 && fabs(sd) < 0.05 * cd) {
             double x = sd / cd, x2 = x * x; /* |x| < 0.05: x^17/17 < 1e-23 */
-            double d = x * (1.0 - x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 * (1.0 / 9 -
-                       x2 * (1.0 / 11 - x2 * (1.0 / 13 - x2 / 15)))))));
+            double d = fabs(x) < 1e-3 ? x * (1.0 - x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 / 7))) /* x^9/9 < 1e-28 */
+                                      : x * (1.0 - x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 * (1.0 / 9 -
+                                        x2 * (1.0 / 11 - x2 * (1.0 / 13 - x2 / 15)))))));
             double al = prev->half0 + d;
             /* atan2's range (-pi, pi] */
             if (al > M_PI) al -= 2.0 * M_PI;
@@ -220,10 +223,16 @@ static double half_turning(const torus_bridge *prev, double sa, double ca)
     return atan2(sa, ca);
 }
 
-/* bridge_at_cs: torus_bridge_at given c = cos psi and sn = sin psi, and
- * optionally prev, the bridge of a nearby psi (NULL: none; may be b). */
-static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, int want_dv,
-                        const torus_bridge *prev, torus_bridge *b)
+/* What bridge_dvolume needs of bridge_value's construction. */
+typedef struct {
+    double den, Qx, wx, wy, k1, det, nx, ny, M, dx, dy, c2, G, dG, E, dE, ym, S3;
+} bridge_parts;
+
+/* bridge_value: the bridge of filling angle psi (c = cos psi, sn = sin psi)
+ * into *b as torus_bridge_at, but not its dvolume; *p for bridge_dvolume.
+ * prev, the bridge of a nearby psi (NULL: none; may be b), saves atan2. */
+static int bridge_value(const torus_setup *s, double psi, double c, double sn,
+                        const torus_bridge *prev, torus_bridge *b, bridge_parts *p)
 {
     if (!(psi > 0.0)) return -1;
     if (!(psi < M_PI)) return 1;
@@ -235,16 +244,19 @@ static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, i
     double Qx = -(s->d + r + hA); /* P_A - O_B = (Qx, sn) */
     double wx = mx + k * Qx, wy = my + k * sn;
     double k1 = k * r + s->cb, det = k1 * k1 + s->sb * s->sb;
-    double nx = (k1 * wx - s->sb * wy) / det, ny = (s->sb * wx + k1 * wy) / det;
-    double nn = sqrt(nx * nx + ny * ny);
-    nx /= nn;
-    ny /= nn;
+    /* n_B: the solution (X, Y) / det of the 2x2 system, normalised (det > 0
+       cancels: one division on the way, not three) */
+    double X = k1 * wx - s->sb * wy, Y = s->sb * wx + k1 * wy, M = sqrt(X * X + Y * Y), iM = 1.0 / M;
+    double nx = X * iM, ny = Y * iM;
     double cchi = -nx, schi = ny;
-    double hB = r * (cchi > 0.0 ? schi * schi / (1.0 + cchi) : 1.0 - cchi);
+    /* hB = r (1 - cos chi), as r sin^2/(1 + cos) when cos chi > 0: from X, Y
+       directly (not after iM: a division less on the way to the volume) */
+    double hB = X < 0.0 ? r * Y * Y / (M * (M - X)) : r * (M + X) * iM;
     double yA = sn, yB = r * schi, dx = s->d + hA + hB, dy = yB - yA;
-    double c2 = dx * dx + dy * dy, ch = sqrt(c2);
+    double c2 = dx * dx + dy * dy, ch = sqrt(c2), ich = 1.0 / ch;
     /* half-turning: the angle from the tangent at A, (my, -mx), to the chord */
-    double ca_ = (my * dx - mx * dy) / ch, sa_ = (my * dy + mx * dx) / ch;
+    double cr = my * dx - mx * dy, sr = my * dy + mx * dx; /* times ch */
+    double ca_ = cr * ich, sa_ = sr * ich, isa = ch / sr;  /* isa = 1/sa_ */
     double al = half_turning(prev, sa_, ca_);
     b->half0 = al;
     b->chalf = ca_;
@@ -274,7 +286,7 @@ static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, i
         if (low && !(yA + (1.0 + my) / k > 0.0)) return 1;
     }
     double G, dG, E, dE;
-    seg_GE(al, sa_, ca_, &G, &dG, &E, &dE);
+    seg_GE(al, sa_, ca_, isa, &G, &dG, &E, &dE);
     double ym = 0.5 * (yA + yB), S3 = yA * yA + yA * yB + yB * yB;
     double seg = c2 * G * (ym - E * dx);
     double capA = hA * hA * (3.0 - hA) / 3.0, capB = hB * hB * (3.0 * r - hB) / 3.0;
@@ -292,7 +304,21 @@ static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, i
     b->volume = M_PI * (dx * S3 / 3.0 - 2.0 * seg - capA - capB);
     b->dvolume = 0.0;
     if (!(isfinite(b->volume) && b->volume > 0.0)) return -1;
-    if (!want_dv) return 0;
+    *p = (bridge_parts){den, Qx, wx, wy, k1, det, nx, ny, M, dx, dy, c2, G, dG, E, dE, ym, S3};
+    return 0;
+}
+/* bridge_dvolume: b->dvolume of the bridge b that bridge_value made with
+ * parts p.  Every quantity q has dq = dq/dpsi: the chain of the
+ * construction, term by term. */
+static void bridge_dvolume(const torus_setup *s, const bridge_parts *p, torus_bridge *b)
+{
+    const double r = s->r, L = s->L;
+    const double den = p->den, Qx = p->Qx, wx = p->wx, wy = p->wy, k1 = p->k1, det = p->det;
+    const double nx = p->nx, ny = p->ny, nn = p->M / det, dx = p->dx, dy = p->dy, c2 = p->c2;
+    const double G = p->G, dG = p->dG, E = p->E, dE = p->dE, ym = p->ym, S3 = p->S3;
+    const double c = b->cpsi, sn = b->spsi, mx = b->cba, my = b->sba, k = b->kappa;
+    const double hA = b->hA, hB = b->hB, cchi = b->cchi, schi = b->schi;
+    const double yA = sn, yB = r * schi;
     /* derivatives along psi */
     double dhA = sn, dmx = -my, dmy = mx;
     double dnum = -L * dmx, dden = 2.0 * L * dhA;
@@ -318,7 +344,17 @@ static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, i
                   c2 * G * (dym - dE * dal * dx - E * ddx);
     double dcapA = hA * (2.0 - hA) * dhA, dcapB = hB * (2.0 * r - hB) * dhB;
     b->dvolume = M_PI * ((ddx * S3 + dx * dS3) / 3.0 - 2.0 * dseg - dcapA - dcapB);
-    return 0;
+}
+
+/* bridge_at_cs: torus_bridge_at given c = cos psi and sn = sin psi, and
+ * prev as for bridge_value. */
+static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, int want_dv,
+                        const torus_bridge *prev, torus_bridge *b)
+{
+    bridge_parts p;
+    int st = bridge_value(s, psi, c, sn, prev, b, &p);
+    if (st == 0 && want_dv) bridge_dvolume(s, &p, b);
+    return st;
 }
 
 /* thin_gap_psi: a starting filling angle for volume V.  In the thin-gap
@@ -334,7 +370,8 @@ static double thin_gap_psi(const torus_setup *s, double V)
     double h = d + k * Y, al = 0.5 * (M_PI - s->ta - s->tb - yc * (1.0 + 1.0 / s->r));
     if (fabs(al) < 0.5 * M_PI) {
         double G, dG, E, dE;
-        seg_GE(al, sin(al), cos(al), &G, &dG, &E, &dE);
+        double sal = sin(al);
+        seg_GE(al, sal, cos(al), 1.0 / sal, &G, &dG, &E, &dE);
         double Vt = V + 2.0 * M_PI * yc * h * h * G;
         if (Vt > 0.0) {
             Vp = Vt / M_PI;
@@ -347,12 +384,15 @@ static double thin_gap_psi(const torus_setup *s, double V)
     return yc < 0.5 ? yc * (1.0 + Y * (1.0 / 6.0 + Y * 0.075)) : yc < 0.9 ? asin(yc) : 1.1;
 }
 
-/* log_ratio: ln(q) for q > 0, by the series of ln((1+z)/(1-z)), z = (q-1)/(q+1),
- * near 1 (where the solve's last steps are: no call of log). */
-static double log_ratio(double q)
+/* log_ratio: ln(v / w) for v, w > 0; near 1 by the series of
+ * ln((1+z)/(1-z)), z = (v-w)/(v+w) (where a solve's last steps are: no call
+ * of log, one division). */
+static double log_ratio(double v, double w)
 {
-    if (!(fabs(q - 1.0) < 0.02)) return log(q);
-    double z = (q - 1.0) / (q + 1.0), z2 = z * z; /* |z| < 0.0101: z^13/13 < 1e-27 */
+    double z = (v - w) / (v + w), z2 = z * z;
+    if (!(fabs(z) < 0.01)) return log(v / w);
+    /* |z| < 0.01: z^13/13 < 1e-27; |z| < 1e-4: z^7/7 < 1e-28 */
+    if (fabs(z) < 1e-4) return 2.0 * z * (1.0 + z2 * (1.0 / 3 + z2 * (1.0 / 5)));
     return 2.0 * z * (1.0 + z2 * (1.0 / 3 + z2 * (1.0 / 5 + z2 * (1.0 / 7 + z2 * (1.0 / 9 + z2 / 11)))));
 }
 
@@ -392,20 +432,26 @@ pendular_status torus_bridge_solve(const torus_setup *s, double V, double tol, i
     double psi = psi_guess > 0.0 ? psi_guess : thin_gap_psi(s, V);
     if (!(psi > lo && psi < hi)) psi = sqrt(lo * hi);
     double c = cos(psi), sn = sin(psi);
-    double step = log(hi / lo), step_old = step; /* the last two moves in t */
-    double gp = 0.0, np = 0.0;                   /* the previous smooth point */
+    double step = log(M_PI / 1e-9), step_old = step; /* the last two moves in t */
+    double gp = 0.0, inp = 0.0; /* the previous smooth point: g, 1/g' */
     int n = 0, have_prev = 0;
     double g;
     int turned = 0; /* how many of the last points followed by rotation */
     for (;;) {
-        int st = bridge_at_cs(s, psi, c, sn, 1, turned ? b : NULL, b);
-        double dg = 0.0;
+        bridge_parts parts;
+        int st = bridge_value(s, psi, c, sn, turned ? b : NULL, b, &parts);
+        double idg = 0.0; /* 1/g' = V* / (psi V*') */
         n++;
         int smooth = 0;
         if (st == 0) {
-            g = log_ratio(b->volume / V);
-            dg = psi * b->dvolume / b->volume;
-            smooth = isfinite(dg) && dg != 0.0;
+            g = log_ratio(b->volume, V);
+            /* after a small step the last slope is good to about that step:
+               if it puts the root within tol / 4, this is the last point
+               and needs no derivative */
+            if (have_prev && fabs(step) < 1e-3 && fabs(g * inp) <= 0.25 * tol) break;
+            bridge_dvolume(s, &parts, b);
+            idg = b->volume / (psi * b->dvolume);
+            smooth = isfinite(idg) && idg != 0.0;
         } else {
             g = st < 0 ? -HUGE_VAL : HUGE_VAL;
         }
@@ -428,11 +474,11 @@ pendular_status torus_bridge_solve(const torus_setup *s, double V, double tol, i
         double dt = 0.0, next = 0.0;
         int bisect = 1;
         if (smooth) {
-            dt = -g / dg;
+            dt = -g * idg;
             if (have_prev && g != gp) {
                 double h = g - gp, u = -gp / h, u2 = u * u, u3 = u2 * u;
-                double xh = -(2.0 * u3 - 3.0 * u2 + 1.0) * step + (u3 - 2.0 * u2 + u) * h / np +
-                            (u3 - u2) * h / dg;
+                double xh = -(2.0 * u3 - 3.0 * u2 + 1.0) * step + (u3 - 2.0 * u2 + u) * h * inp +
+                            (u3 - u2) * h * idg;
                 if (isfinite(xh) && fabs(xh) <= 2.0 * fabs(dt)) dt = xh;
             }
             if (fabs(dt) <= 0.5 * fabs(step_old)) {
@@ -458,7 +504,7 @@ pendular_status torus_bridge_solve(const torus_setup *s, double V, double tol, i
                 }
             }
             gp = g;
-            np = dg;
+            inp = idg;
         }
         have_prev = smooth;
         step_old = step;

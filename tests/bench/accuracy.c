@@ -289,17 +289,25 @@ static int find_setting(const char *model, const char *label)
     return -1;
 }
 
-/* ratios: the time targets of the table and auto, as ratios of medians of
- * this run: young-laplace-table / toroidal (target <= 1.5), auto / young-
+/* ratios: the time targets, as ratios of medians of this run: toroidal-
+ * newton at its fastest setting (increments=1, the same accuracy) / toroidal
+ * (target >= 10), toroidal / willett (<= 5), young-laplace-table / toroidal
+ * (target <= 1.5), auto / young-
  * laplace (<= 1) and, at max_error >= toroidal's bound, auto / toroidal
  * (1 +- 0.1). */
-static void ratios(const double *tmed)
+static void ratios(const double *tmed, const double *itm)
 {
     int tor = find_setting("toroidal", "tol=1e-12 (default)");
     int yl = find_setting("young-laplace", "tol=1e-8 (default)");
     int tab = find_setting("young-laplace-table", "multilinear");
     printf("\ntime ratios (medians of this run; default max_error = toroidal's bound %.3g)\n",
            pendular_auto_default_max_error);
+    int tn1 = find_setting("toroidal-newton", "increments=1");
+    int wil = find_setting("willett", "closed form");
+    printf("  toroidal-newton increments=1 / toroidal   %6.2f   (target >= 10; its fastest "
+           "setting, the same accuracy)\n", tmed[tn1] / tmed[tor]);
+    printf("  toroidal / willett   %6.2f   (target <= 5)\n", tmed[tor] / tmed[wil]);
+    printf("  (toroidal: %.2f evaluations of V*(psi) per solve, mean)\n", itm[tor]);
     printf("  young-laplace-table / toroidal   %6.2f   (target <= 1.5)\n", tmed[tab] / tmed[tor]);
     for (size_t s = 0; s < NSET; s++) {
         if (strcmp(settings[s].model, "auto") != 0) continue;
@@ -316,7 +324,7 @@ int main(int argc, char **argv)
 {
     const char *outdir = argc > 1 ? argv[1] : ".";
     static bench_case cs[MAXC];
-    static double t[MAXC], er[MAXC], it[MAXC], tmed[NSET];
+    static double t[MAXC], er[MAXC], it[MAXC], tmed[NSET], itm[NSET];
     int dropped = 0;
     double t0 = now_ns();
     int n = build_cases(cs, &dropped);
@@ -358,6 +366,7 @@ int main(int argc, char **argv)
         double tm = quantile(t, m, 0.5), tp = quantile(t, m, 0.95);
         double em = quantile(er, m, 0.5), ex = er[m - 1];
         tmed[s] = tm;
+        itm[s] = itmean;
         printf("%-20s %-24s %12.0f %12.0f %10.2e %10.2e %5d %7.2f\n", settings[s].model,
                settings[s].label, tm, tp, em, ex, fails, itmean);
         fprintf(csv, "%s,%s,%.1f,%.1f,%.3e,%.3e,%.3f\n", settings[s].model, settings[s].label, tm,
@@ -365,7 +374,7 @@ int main(int argc, char **argv)
     }
     fclose(csv);
     convex_table();
-    ratios(tmed);
+    ratios(tmed, itm);
     experiments();
     return 0;
 }
