@@ -379,17 +379,23 @@ pendular_status pendular_solve(const pendular_ncase *nc, const pendular_options 
     return solve_valid(nc, o, warm, out, err);
 }
 
+/* rupture_label: the static name of o's criterion (NULL: defaults; unknown:
+ * "lian"). */
+static const char *rupture_label(const pendular_options *o)
+{
+    const char *r = o ? o->rupture : NULL;
+    if (r == NULL) return "lian";
+    return strcmp(r, "model") == 0 ? "model" : strcmp(r, "willett") == 0 ? "willett" : "lian";
+}
+
 /* set_labels: out's static model and criterion names under options o (NULL:
  * defaults); an unknown model (a validation failure) is labelled
  * "toroidal", an unknown criterion "lian". */
 static void set_labels(pendular_result *out, const pendular_options *o)
 {
-    pendular_options e = effective(o);
-    const pendular_model_type *m = pendular_model_find(e.model);
+    const pendular_model_type *m = pendular_model_find(o ? o->model : NULL);
     out->model = m ? m->name : "toroidal";
-    out->rupture_criterion = strcmp(e.rupture, "model") == 0     ? "model"
-                             : strcmp(e.rupture, "willett") == 0 ? "willett"
-                                                                 : "lian";
+    out->rupture_criterion = rupture_label(o);
 }
 
 /* pendular_effect_name: see pendular.h. */
@@ -423,9 +429,12 @@ void pendular_rescale(const pendular_case *c, const pendular_ncase *nc, const pe
     out->centre_y = nr->centre_y * R;
     out->ruptured = nr->ruptured;
     out->rupture_distance = nr->rupture_distance * R;
-    set_labels(out, o);
+    /* the labels: the model that answers (pendular_answer: o's, or the one
+       auto chose), found once; the criterion's static name */
     const char *chosen = pendular_answer(nc, o, &out->error_bound, NULL);
-    if (chosen) out->model = pendular_model_find(chosen)->name;
+    const pendular_model_type *m = pendular_model_find(chosen ? chosen : o ? o->model : NULL);
+    out->model = m ? m->name : "toroidal";
+    out->rupture_criterion = rupture_label(o);
     out->iterations = nr->iterations;
     out->residual = nr->residual;
     out->status = PENDULAR_OK;
