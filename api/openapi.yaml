@@ -739,7 +739,7 @@ paths:
               schema:
                 "$ref": "#/components/schemas/Error"
         "422":
-          description: A bridge the model cannot do, or rupture criterion without a closed-form reach with volume_per_bridge (not_supported).
+          description: "A bridge the model cannot do, or rupture \"model\" with a model that has no limit of its own (not_supported)."
           content:
             application/json:
               schema:
@@ -1486,7 +1486,7 @@ components:
             "$ref": "#/components/schemas/SceneBridgeIn"
         volume_per_bridge:
           type: number
-          description: "Liquid volume of every bridge, m^3, when no bridges are given. Needs rupture \"lian\" (the search needs a closed-form reach)."
+          description: "Liquid volume of every bridge, m^3, when no bridges are given. Any rupture criterion: the search reaches as far as the criterion's largest distance over the scene's pairs (closed forms for lian and willett; for model the model's limit between two of the smallest spheres at the largest angle), and each pair is decided by its own distance."
         surface_tension:
           type: number
           description: "N/m, in [1e-12, 1e12]."

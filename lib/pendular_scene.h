@@ -131,8 +131,13 @@ typedef pendular_status (*pendular_bridge_solver)(void *ctx, const pendular_case
  * solve, not yet solved).  With volume_per_bridge the candidates come from a
  * uniform cell grid (cell = twice the largest radius plus the largest
  * rupture distance of the scene), hashed, so the search is O(N) for any
- * extent; the rupture criterion must then have a closed-form reach
- * ("lian"); otherwise PENDULAR_ENOTSUP naming "rupture".  On failure *out
+ * extent.  Every criterion works: the largest distance is an upper bound of
+ * the criterion's distance over the scene's pairs (closed forms for "lian"
+ * and "willett"; for "model" the model's limit between two of the smallest
+ * spheres at the largest angle in use, scene.c's reach_of); each bridge is
+ * then decided by its own distance.  "model" with a model that has no limit
+ * of its own (or none for that pair) is PENDULAR_ENOTSUP naming "rupture".
+ * On failure *out
  * holds the error (field such as "particles[17].position") and no pairs.
  * Always call pendular_scene_free(out) afterwards. */
 pendular_status pendular_scene_pairs(const pendular_scene *s, pendular_scene_result *out);

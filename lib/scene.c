@@ -309,23 +309,60 @@ static pendular_scene_pair *push(pair_vec *pv)
     return &pv->v[pv->n++];
 }
 
-/* reach_of: an upper bound on the rupture distance of every bridge of
- * volume V in the scene, for the pair search; -1 when the criterion has no
- * closed form (ENOTSUP).  Lian et al.: (1 + theta/2) V^(1/3), largest at the
- * largest angle in use (radians), independent of the radii. */
-static double reach_of(const pendular_scene *s, double V)
+/* reach_of: into *reach an upper bound on the rupture distance of every
+ * bridge of volume V in the scene, for the pair search (pairs beyond it are
+ * never examined; within it each bridge's own distance decides).  It is
+ * the criterion's distance for the worst pair the scene could hold: the
+ * largest angle in use (advancing or receding) on both spheres and, where
+ * the distance depends on the radii, the smallest radius on both.
+ *   lian     (1 + theta/2) V^(1/3): no radius.
+ *   willett  (1 + theta/2)(V^(1/3) + 0.1 V^(2/3) / R), R = 2 R_a R_b/(R_a +
+ *            R_b) >= min(R_a, R_b) >= the smallest radius: closed form.
+ *   model    the model's own limit for two spheres of the smallest radius
+ *            at the largest angle (pendular_rupture_distance), plus 1e-6 of
+ *            it for the solver's tolerance.  The limits fall as either
+ *            radius grows and are largest with both angles at the larger
+ *            one; test_scene checks that on a grid over radii, angles and
+ *            volumes (every model with a limit), and the search against a
+ *            brute-force check of every pair's own limit.
+ * Returns 0, or the failure (field "rupture") when the model has no limit
+ * or none for that worst pair. */
+static pendular_status reach_of(const pendular_scene *s, double V, double *reach,
+                                pendular_scene_result *out)
 {
-    const char *rup = s->options.rupture;
-    if (rup && strcmp(rup, "lian") != 0) return -1.0;
-    double tmax = s->contact_angle;
+    const char *rup = s->options.rupture ? s->options.rupture : "lian";
+    double tmax = s->contact_angle, rmin = INFINITY;
     if (s->has_contact_angle_receding) tmax = fmax(tmax, s->contact_angle_receding);
     for (size_t i = 0; i < s->n_particles; i++) {
         const pendular_particle *p = &s->particles[i];
         if (p->has_contact_angle) tmax = fmax(tmax, p->contact_angle);
         if (p->has_contact_angle_receding) tmax = fmax(tmax, p->contact_angle_receding);
+        rmin = fmin(rmin, p->radius);
     }
+    double lian = (1.0 + 0.5 * tmax * PENDULAR_DEG) * cbrt(V);
     /* a relative margin for rounding: the solve decides rupture exactly */
-    return (1.0 + 0.5 * tmax * PENDULAR_DEG) * cbrt(V) * (1.0 + 1e-9);
+    *reach = lian * (1.0 + 1e-9);
+    if (strcmp(rup, "lian") == 0 || s->n_particles < 2) return PENDULAR_OK;
+    if (strcmp(rup, "willett") == 0) {
+        *reach = lian * (1.0 + 0.1 * cbrt(V) / rmin) * (1.0 + 1e-9);
+        return PENDULAR_OK;
+    }
+    pendular_case worst = {rmin, rmin, 0.0, V, tmax, tmax, s->surface_tension};
+    pendular_ncase nc;
+    pendular_error e;
+    double d;
+    pendular_status st = pendular_normalise(&worst, &nc, NULL, &e);
+    if (st == PENDULAR_OK) st = pendular_rupture_distance(&nc, &s->options, &d, &e);
+    if (st != PENDULAR_OK) {
+        char msg[320]; /* scene_fail cuts it to the message's size */
+        snprintf(msg, sizeof msg,
+                 "the reach of volume_per_bridge (the model's limit for two of the smallest "
+                 "spheres at the largest angle): %.180s",
+                 e.message);
+        return scene_fail(out, st == PENDULAR_EINVAL ? PENDULAR_ENOTSUP : st, "rupture", msg);
+    }
+    *reach = d * rmin * (1.0 + 1e-6);
+    return PENDULAR_OK;
 }
 
 /* cell_key: the bucket of cell (x, y, z) among mask + 1 buckets: its index
@@ -465,11 +502,8 @@ pendular_status pendular_scene_pairs(const pendular_scene *s, pendular_scene_res
         pv.n = s->n_bridges;
         out->pairs_examined = s->n_bridges;
     } else {
-        double reach = reach_of(s, s->volume_per_bridge);
-        if (reach < 0.0)
-            return scene_fail(out, PENDULAR_ENOTSUP, "rupture",
-                              "volume_per_bridge needs a rupture criterion with a closed-form "
-                              "reach (\"lian\"); give explicit bridges for this one");
+        double reach;
+        if ((st = reach_of(s, s->volume_per_bridge, &reach, out))) return st;
         if ((st = find_pairs(s, reach, &pv, out))) {
             free(pv.v);
             return st;

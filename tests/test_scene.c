@@ -436,6 +436,135 @@ static void test_auto_per_bridge(void **state)
     free(p);
 }
 
+/* own_distance: pair (i, j)'s own rupture distance (m) under s's options,
+ * from the library's pendular_rupture_distance on its normalised case. */
+static double own_distance(const pendular_scene *s, size_t i, size_t j)
+{
+    const pendular_particle *a = &s->particles[i], *b = &s->particles[j];
+    pendular_case c = {a->radius, b->radius, 0, s->volume_per_bridge, angle_of(s, i),
+                       angle_of(s, j), s->surface_tension};
+    pendular_ncase nc;
+    pendular_error e;
+    double d;
+    assert_int_equal(pendular_normalise(&c, &nc, NULL, &e), PENDULAR_OK);
+    if (pendular_rupture_distance(&nc, &s->options, &d, &e) != PENDULAR_OK)
+        fail_msg("pair %zu-%zu: %s", i, j, e.message);
+    return d * fmax(a->radius, b->radius);
+}
+
+/* brute_own: the pairs (marks[i*n+j] = 1) whose gap is within their own
+ * rupture distance, testing every pair; their number. */
+static size_t brute_own(const pendular_scene *s, unsigned char *marks)
+{
+    size_t n = s->n_particles, count = 0;
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = i + 1; j < n; j++) {
+            const pendular_particle *a = &s->particles[i], *b = &s->particles[j];
+            double d2 = 0;
+            for (int k = 0; k < 3; k++)
+                d2 += (b->position[k] - a->position[k]) * (b->position[k] - a->position[k]);
+            double gap = sqrt(d2) - a->radius - b->radius;
+            if (fmax(gap, 0) / fmax(a->radius, b->radius) <=
+                own_distance(s, i, j) / fmax(a->radius, b->radius)) {
+                marks[i * n + j] = 1;
+                count++;
+            }
+        }
+    return count;
+}
+
+/* Every rupture criterion with volume_per_bridge: the grid finds exactly the
+ * pairs within their own rupture distance (brute force over all pairs),
+ * with radii spread by 3 (the willett and model distances depend on them)
+ * and angles 0-40 deg. */
+static void test_every_criterion(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *model, *rupture;
+        size_t n;
+    } runs[] = {{NULL, "lian", 300},  {NULL, "willett", 300},          {NULL, "model", 150},
+                {"willett", "willett", 300}, {"young-laplace", "model", 24}};
+    for (size_t t = 0; t < sizeof runs / sizeof runs[0]; t++) {
+        size_t n = runs[t].n;
+        pendular_particle *p = random_particles(n, 1e-4, n < 100 ? 0.35 : 0.25, 1, 100 + t);
+        pendular_scene s = base_scene(p, n, 5e-15);
+        s.options.model = runs[t].model;
+        s.options.rupture = runs[t].rupture;
+        unsigned char *marks = calloc(n * n, 1);
+        size_t want = brute_own(&s, marks);
+        pendular_scene_result r;
+        run(&s, &r);
+        if (r.n_pairs != want)
+            fail_msg("%s/%s: %zu bridges, brute force %zu", runs[t].model ? runs[t].model : "default",
+                     runs[t].rupture, r.n_pairs, want);
+        assert_true(want > n / 8);
+        for (size_t k = 0; k < r.n_pairs; k++) {
+            assert_int_equal(marks[r.pairs[k].a * n + r.pairs[k].b], 1);
+            assert_false(r.pairs[k].ruptured);
+        }
+        pendular_scene_free(&r);
+        free(marks);
+        free(p);
+    }
+    /* the criteria differ here: lian, willett and the toroidal limit find
+       different numbers of bridges in the same scene */
+    size_t n = 300, found[3];
+    pendular_particle *p = random_particles(n, 1e-4, 0.25, 1, 100);
+    pendular_scene s = base_scene(p, n, 5e-15);
+    const char *crit[3] = {"lian", "willett", "model"};
+    for (int c = 0; c < 3; c++) {
+        s.options.rupture = crit[c];
+        pendular_scene_result r;
+        run(&s, &r);
+        found[c] = r.n_pairs;
+        pendular_scene_free(&r);
+    }
+    assert_true(found[0] != found[1] && found[1] != found[2] && found[0] != found[2]);
+    free(p);
+}
+
+/* The reach of rupture "model" (scene.c's reach_of) is the limit between two
+ * spheres of the smallest radius at the larger angle on both: on a grid of
+ * radii (ratios to 10), angle pairs and volumes, no pair's limit exceeds it,
+ * for every model with a limit of its own. */
+static void test_model_reach_bound(void **state)
+{
+    (void)state;
+    static const char *const models[] = {"toroidal", "toroidal-newton", "young-laplace",
+                                         "young-laplace-table"};
+    for (size_t m = 0; m < sizeof models / sizeof models[0]; m++) {
+        /* toroidal-newton's limit is toroidal's (the same equations), the
+           young-laplace ones cost milliseconds: a coarser grid for them */
+        int coarse = m >= 1;
+        pendular_options o = pendular_options_default();
+        o.model = models[m];
+        o.rupture = "model";
+        size_t checked = 0;
+        for (double V = 1e-18; V <= 1e-13; V *= coarse ? 1e4 : 10)
+            for (double ra = 20e-6; ra <= 200e-6; ra *= coarse ? 3.2 : 1.6)
+                for (double rb = ra; rb <= 200e-6; rb *= coarse ? 3.2 : 1.6)
+                    for (double ta = 0; ta < 89; ta += coarse ? 25 : 8.5)
+                        for (double tb = 0; tb <= ta; tb += coarse ? 25 : 8.5) {
+                            pendular_case c = {ra, rb, 0, V, ta, tb, 0.072};
+                            pendular_case w = {ra, ra, 0, V, ta, ta, 0.072};
+                            pendular_ncase nc, nw;
+                            double d, dw;
+                            if (pendular_normalise(&c, &nc, NULL, NULL) ||
+                                pendular_normalise(&w, &nw, NULL, NULL) ||
+                                pendular_rupture_distance(&nc, &o, &d, NULL) ||
+                                pendular_rupture_distance(&nw, &o, &dw, NULL))
+                                continue; /* outside the model's domain */
+                            checked++;
+                            if (!(d * rb <= dw * ra * (1 + 1e-6)))
+                                fail_msg("%s: V %g radii %g %g angles %g %g: limit %.9g m above "
+                                         "the bound %.9g m",
+                                         models[m], V, ra, rb, ta, tb, d * rb, dw * ra);
+                        }
+        if (checked < (coarse ? 30u : 1000u)) fail_msg("%s: only %zu cases", models[m], checked);
+    }
+}
+
 /* expect_error: the scene fails with status st naming field. */
 static void expect_error(const pendular_scene *s, pendular_status st, const char *field)
 {
@@ -482,7 +611,8 @@ static void test_bad_scenes(void **state)
     s.volume_per_bridge = 1e-9; /* V / R^3 > 1 */
     expect_error(&s, PENDULAR_EINVAL, "volume_per_bridge");
     s.volume_per_bridge = 1e-15;
-    s.options.rupture = "model";
+    s.options.rupture = "model"; /* a model without a limit of its own */
+    s.options.model = "rabinovich";
     expect_error(&s, PENDULAR_ENOTSUP, "rupture");
     s.options.rupture = NULL;
     s.options.model = "nonesuch";
@@ -558,6 +688,8 @@ int main(void)
         cmocka_unit_test(test_callback),
         cmocka_unit_test(test_fast_path),
         cmocka_unit_test(test_auto_per_bridge),
+        cmocka_unit_test(test_every_criterion),
+        cmocka_unit_test(test_model_reach_bound),
         cmocka_unit_test(test_bad_scenes),
         cmocka_unit_test(test_empty),
         cmocka_unit_test(test_ten_thousand),
