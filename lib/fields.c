@@ -327,7 +327,13 @@ pendular_status pendular_field_check_mask(uint64_t mask, const void *base, pendu
             i += 8;
         }
         if (!(mask & 1)) continue;
-        pendular_status st = pendular_field_check(&fields[i], base, err);
+        const pendular_field *f = &fields[i];
+        const void *v = slot(f, base);
+        /* the common case inline: a number within its bounds */
+        if (f->kind == PENDULAR_NUMBER ? number_ok(f, *(const double *)v)
+                                       : f->kind == PENDULAR_INTEGER && number_ok(f, *(const int *)v))
+            continue;
+        pendular_status st = pendular_field_check(f, base, err);
         if (st) return st;
     }
     return PENDULAR_OK;
