@@ -6,6 +6,7 @@
 #   make table      regenerate lib/yl_table.bin (the young-laplace-table model's data)
 #   make bounds     regenerate lib/auto_bounds.c (error bounds per model and region)
 #   make asan       the test suite under ASan+UBSan   make leakcheck   valgrind
+#                   (TESTS="test_scene ..." : only those tests, for make test too)
 #   make fuzz       libFuzzer targets for a bounded time   make lint   cppcheck
 CC      ?= cc
 OPT     ?= -O2
@@ -110,9 +111,12 @@ deps:
 	@sh tests/deps.sh
 
 # Each test binary runs from the repo root (tests read tests/data and api/).
+# TESTS="test_scene test_scene_json" runs only those (make test, make asan).
+TEST_RUN   := $(if $(TESTS),$(addprefix $(B)/tests/,$(filter-out %.sh,$(TESTS))),$(TEST_BIN))
+TEST_RUN_SH := $(if $(TESTS),$(addprefix tests/,$(filter %.sh,$(TESTS))),$(TEST_SH))
 test: deps
-	@$(MAKE) --no-print-directory all tests
-	@sh tests/run_tests.sh $(B) $(TEST_BIN) $(TEST_SH)
+	@$(MAKE) --no-print-directory all $(TEST_RUN)
+	@sh tests/run_tests.sh $(B) $(TEST_RUN) $(TEST_RUN_SH)
 
 # The web page in headless Chromium (also part of make test).
 test-browser: deps

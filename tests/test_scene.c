@@ -4,10 +4,17 @@
  * distance on random scenes (overlaps included); every bridge's force is
  * pendular_force's for the same pair, bit for bit; the net forces sum to
  * zero; the viscous force and the hysteresis angles per pair; the solver
- * callback; the effects; bad scenes naming the element at fault; and a
- * 10^4-particle scene (short enough for make asan).
+ * callback; the default solver's fast path against pendular_force_moving;
+ * model auto's choice per bridge; every rupture criterion against a
+ * brute-force check of each pair's own distance, and the reach of "model"
+ * on a grid; the effects; bad scenes naming the element at fault; and a
+ * 10^4-particle scene, also solved on four threads (short enough for make
+ * asan: `make asan TESTS="test_scene test_scene_json test_scene_http"`).
  */
 #include "testutil.h"
+
+#include <pthread.h>
+#include <stdatomic.h>
 
 #include "pendular_scene.h"
 
@@ -662,19 +669,45 @@ static void test_empty(void **state)
     }
 }
 
-/* 10^4 particles: the grid against brute force, net forces zero. */
+/* The state of the threads of test_ten_thousand: every one solves the
+ * blocks of 64 pairs it takes. */
+typedef struct {
+    const pendular_scene *s;
+    pendular_scene_result *r;
+    atomic_size_t next;
+} blocks;
+
+static void *solve_blocks(void *arg)
+{
+    blocks *w = arg;
+    for (size_t b; (b = atomic_fetch_add(&w->next, 64)) < w->r->n_pairs;)
+        pendular_scene_solve(w->s, w->r, b, b + 64, NULL, NULL);
+    return NULL;
+}
+
+/* 10^4 particles: the grid against brute force, net forces zero; solved on
+ * four threads at once, the same bits as on one. */
 static void test_ten_thousand(void **state)
 {
     (void)state;
     size_t n = 10000;
     pendular_particle *p = random_particles(n, 5e-5, 0.25, 1, 2026);
     pendular_scene s = base_scene(p, n, 2e-16);
-    pendular_scene_result r;
+    pendular_scene_result r, t;
     run(&s, &r);
     assert_int_equal(r.n_pairs, brute_bridges(&s, NULL));
     assert_true(r.n_pairs > n);
     assert_true(r.pairs_examined < 40 * n);
     check_net_zero(&s, &r);
+    assert_int_equal(pendular_scene_pairs(&s, &t), PENDULAR_OK);
+    blocks w = {&s, &t, 0};
+    pthread_t th[4];
+    for (int i = 0; i < 4; i++) assert_int_equal(pthread_create(&th[i], NULL, solve_blocks, &w), 0);
+    for (int i = 0; i < 4; i++) pthread_join(th[i], NULL);
+    assert_int_equal(pendular_scene_finish(&s, &t, NULL, NULL), PENDULAR_OK);
+    assert_int_equal(t.n_pairs, r.n_pairs);
+    for (size_t k = 0; k < r.n_pairs; k++) assert_true(t.pairs[k].force == r.pairs[k].force);
+    pendular_scene_free(&t);
     pendular_scene_free(&r);
     free(p);
 }
