@@ -3,7 +3,8 @@
 # Runs BUILD/bench/accuracy (the tables, and BUILD/bench/accuracy.csv) and
 # BUILD/bench/scene (10^5 spheres: pair search, solves, JSON) and
 # BUILD/bench/batch (CPU microseconds per `pendular batch` line, JSONL and
-# CSV, against the solve alone), then
+# CSV, against the solve alone) and BUILD/bench/yl_domain (young-laplace's
+# coverage of a 625-case grid at three gaps), then
 # draws BUILD/bench/accuracy.png (log-log: median relative error in F against
 # median time per force) with gnuplot.  gnuplot-nox is installed here when
 # missing and running as root (not in tests/deps.sh: `make test` needs no
@@ -22,6 +23,9 @@ echo
 echo
 # What `pendular batch` costs per line around the solve (JSONL and CSV).
 "$OUT/batch" "$B"
+echo
+# How much of the domain young-laplace covers (a 625-case grid at three gaps).
+"$OUT/yl_domain"
 echo
 # Every model's error on fresh random cases (seed 2; the shipped bounds in
 # lib/auto_bounds.c were fitted on seed 1 by `make bounds`): do they hold?
