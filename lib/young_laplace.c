@@ -122,7 +122,8 @@ static void yl_engulfs(yl_ctx *c, const yl_shot *s)
 
 /* yl_grow: the stable bridge at contact (d = 0) holding c->vt, by
  * continuation in the volume with the 3-unknown shot: a start at a volume
- * small enough for the cold guess (from c->vt down by factors of 100), then
+ * small enough for the cold guess or the toroidal one (from c->vt down by
+ * factors of 100), then
  * steps up in V (a factor of 4 at most, halved in log on failure), each
  * predicted by extrapolating (ln psi, P, ln s) in ln V from the last two
  * bridges.  c->dt is 0 on entry.  Returns 0 with *s and z (psi, P, s); -2
@@ -142,6 +143,10 @@ static int yl_grow(yl_ctx *c, double *z, yl_shot *s)
         if (yl_newton(c, z, s) == 0 && yl_stable(s)) { z[2] = s->s; found = 1; break; }
         yl_guess3(c, z);
         if (yl_newton3(c, z, s) == 0 && yl_stable(s)) { found = 1; break; }
+        if (yl_guess_torus(c, z) == 0 && yl_newton3(c, z, s) == 0 && yl_stable(s)) {
+            found = 1;
+            break;
+        }
     }
     if (!found) { c->vt = vt; return -1; }
     double q = log(4.0);
@@ -328,14 +333,18 @@ static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *
     yl_guess3(c, z);
     if (yl_newton3(c, z, s) == 0 && yl_stable(s)) return 0;
     if (yl_guess_torus(c, z) == 0 && yl_newton3(c, z, s) == 0 && yl_stable(s)) return 0;
-    /* the robust path */
+    /* the robust path: each of its stages (the bridge at contact, the turn
+       of the angles, the continuation apart) fires at most YL_MAX_SHOTS */
+    c->max_shots = c->shots + YL_MAX_SHOTS;
     double dt = c->dt, dmax;
     c->dt = 0;
     int rc = yl_contact(c, z, s), turned = 0;
     if (rc == -1 && !c->engulfed) {
+        c->max_shots = c->shots + YL_MAX_SHOTS;
         rc = yl_turn(c, z, s);
         turned = 1;
     }
+    c->max_shots = c->shots + YL_MAX_SHOTS;
     c->dt = dt;
     if (rc != 0 && dt > 0 && !turned && (c->engulfed || c->vmax > 0)) {
         /* no stable bridge of this volume at contact, but one may exist
@@ -482,6 +491,7 @@ static pendular_status yl_limit(const pendular_ncase *nc, const pendular_options
                              c.shots);
     }
     c.dt = INFINITY;
+    c.max_shots = c.shots + YL_MAX_SHOTS; /* the walk's own */
     int rc = yl_walk(&c, &s, &dmax);
     if (c.stopped) return pendular_fail_budget(err, o);
     if (rc != PENDULAR_ENOBRIDGE)

@@ -14,7 +14,8 @@
 #include "model.h"
 
 #define YL_S_MAX 12.0    /* arclength past which a shot is abandoned */
-#define YL_MAX_SHOTS 4000 /* shots one solve or limit may fire */
+#define YL_MAX_SHOTS 4000 /* shots the direct attempts of a solve may fire,
+                             and then each stage of its robust path */
 #define YL_TURN_FROM (90.0 * PENDULAR_DEG) /* continuation in the angles
                              starts at most here (yl_turn) */
 #define YL_ENGULF 0.05    /* a filling angle this close to pi (radians):

@@ -8,13 +8,18 @@
  * volume (engulfing, or beyond the largest stable volume) or the separation
  * (beyond the stability limit), how many did not converge (each listed),
  * and the median and largest CPU time per case (the machine is shared:
- * wall time would count the other sessions).  The fast slice of this grid is asserted in
+ * wall time would count the other sessions).  Then the same over 2000
+ * random cases off the grid (autocases.h's generator, seed 4): log10 r ~
+ * U[-3, 0], both angles ~ U[0, 179.9), log10(V* / r^3) ~ U[-6, 3] (V* <= 1),
+ * d = 0 for one in five, else ~ U[0, 1] D_Lian.  A fast slice of the grid
+ * is asserted in tests/test_young_laplace.c (test_domain_grid).  The fast slice of this grid is asserted in
  * tests/test_young_laplace.c (test_domain_grid).
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "autocases.h"
 #include "benchutil.h"
 #include "model.h"
 
@@ -26,21 +31,60 @@ static double cpu_ms(void)
     return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
 }
 
-#define NCASES 700
+#define NCASES 2000
+
+/* A tally of answers and times. */
+typedef struct {
+    int n, ok, eng, vmax, sep, bad;
+    double t[NCASES];
+} tally;
+
+/* solve_one: solve nc with young-laplace at its default tolerance and count
+ * the answer and its CPU time in *y; print a failure. */
+static void solve_one(const pendular_ncase *nc, tally *y)
+{
+    pendular_options po = pendular_options_default();
+    po.max_iterations = 100;
+    pendular_nresult o;
+    pendular_error e;
+    memset(&o, 0, sizeof o);
+    memset(&e, 0, sizeof e);
+    double t0 = cpu_ms();
+    pendular_status st = pendular_model_young_laplace.solve(
+        nc, &po, pendular_model_young_laplace.default_tolerance, NULL, &o, &e);
+    y->t[y->n++] = cpu_ms() - t0;
+    if (st == PENDULAR_OK) y->ok++;
+    else if (st == PENDULAR_ENOBRIDGE && e.field && strcmp(e.field, "separation") == 0) y->sep++;
+    else if (st == PENDULAR_ENOBRIDGE && strstr(e.message, "engulfs")) y->eng++;
+    else if (st == PENDULAR_ENOBRIDGE) y->vmax++;
+    else {
+        y->bad++;
+        printf("  failed: r=%.6g theta=%.6g/%.6g V*=%.6g d=%.6g: %s\n", nc->radius_ratio,
+               nc->contact_angle_a, nc->contact_angle_b, nc->volume, nc->separation, e.message);
+    }
+}
+
+/* print_tally: one line of the table. */
+static void print_tally(const char *label, tally *y)
+{
+    double tmax = 0;
+    for (int j = 0; j < y->n; j++) tmax = y->t[j] > tmax ? y->t[j] : tmax;
+    qsort(y->t, (size_t)y->n, sizeof y->t[0], cmp_double);
+    printf("%-12s %6d %7d %10d %10d %10d %7d %11.3f %11.1f\n", label, y->n, y->ok, y->eng,
+           y->vmax, y->sep, y->bad, y->t[y->n / 2], tmax);
+}
 
 int main(void)
 {
     static const double rs[] = {1, 0.1, 0.01, 0.001}, th[] = {0, 45, 90, 135, 170};
     static const double vs[] = {1e-6, 1e-4, 1e-2, 1, 10, 100, 1000}, dl[] = {0, 0.3, 0.7};
-    static double times[NCASES];
-    pendular_options po = pendular_options_default();
-    po.max_iterations = 100;
+    static tally y;
     printf("young-laplace over the domain grid (r 1..1e-3, angles 0..170 deg, V*/r^3 "
-           "1e-6..1000)\n");
+           "1e-6..1000) and 2000 random cases\n");
     printf("%-12s %6s %7s %10s %10s %10s %7s %11s %11s\n", "d/D_Lian", "cases", "solved",
            "engulfing", "V>V_max", "d>limit", "failed", "median ms", "max ms (CPU)");
     for (size_t q = 0; q < sizeof dl / sizeof dl[0]; q++) {
-        int n = 0, ok = 0, eng = 0, vmax = 0, sep = 0, bad = 0;
+        memset(&y, 0, sizeof y);
         for (size_t i = 0; i < 4; i++)
             for (size_t a = 0; a < 5; a++)
                 for (size_t b = 0; b < 5; b++)
@@ -49,34 +93,27 @@ int main(void)
                         if (V > 1) continue;
                         pendular_ncase nc = {r, 0, V, th[a], th[b]};
                         nc.separation = dl[q] * pendular_lian_distance(&nc);
-                        pendular_nresult o;
-                        pendular_error e;
-                        memset(&o, 0, sizeof o);
-                        memset(&e, 0, sizeof e);
-                        double t0 = cpu_ms();
-                        pendular_status st = pendular_model_young_laplace.solve(
-                            &nc, &po, pendular_model_young_laplace.default_tolerance, NULL, &o,
-                            &e);
-                        times[n++] = cpu_ms() - t0;
-                        if (st == PENDULAR_OK) ok++;
-                        else if (st == PENDULAR_ENOBRIDGE && e.field &&
-                                 strcmp(e.field, "separation") == 0)
-                            sep++;
-                        else if (st == PENDULAR_ENOBRIDGE && strstr(e.message, "engulfs"))
-                            eng++;
-                        else if (st == PENDULAR_ENOBRIDGE)
-                            vmax++;
-                        else {
-                            bad++;
-                            printf("  failed: r=%g theta=%g/%g V*/r^3=%g d=%g: %s\n", r, th[a],
-                                   th[b], vs[k], nc.separation, e.message);
-                        }
+                        solve_one(&nc, &y);
                     }
-        double tmax = 0;
-        for (int j = 0; j < n; j++) tmax = times[j] > tmax ? times[j] : tmax;
-        qsort(times, (size_t)n, sizeof times[0], cmp_double);
-        printf("%-12g %6d %7d %10d %10d %10d %7d %11.3f %11.1f\n", dl[q], n, ok, eng, vmax, sep,
-               bad, times[n / 2], tmax);
+        char label[32];
+        snprintf(label, sizeof label, "%g", dl[q]);
+        print_tally(label, &y);
     }
+    memset(&y, 0, sizeof y);
+    unsigned long long st = autocase_seed(4);
+    while (y.n < NCASES) {
+        pendular_ncase nc;
+        nc.radius_ratio = pow(10.0, -3.0 * autocase_uniform(&st));
+        nc.contact_angle_a = 179.9 * autocase_uniform(&st);
+        nc.contact_angle_b = 179.9 * autocase_uniform(&st);
+        double r = nc.radius_ratio;
+        nc.volume = pow(10.0, -6.0 + 9.0 * autocase_uniform(&st)) * r * r * r;
+        double u = autocase_uniform(&st), w = autocase_uniform(&st);
+        if (nc.volume > 1 || nc.volume < PENDULAR_MIN_VOLUME) continue;
+        nc.separation = 0;
+        if (u >= 0.2) nc.separation = w * pendular_lian_distance(&nc);
+        solve_one(&nc, &y);
+    }
+    print_tally("random", &y);
     return 0;
 }
