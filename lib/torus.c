@@ -165,12 +165,12 @@ int torus_geometry(const torus_setup *s, double delta, torus_geom *g)
 /* seg_GE: for the circular segment of half-turning a (|a| < pi): G(a) =
  * (2a - sin 2a) / (8 sin^2 a), its area over the chord squared, and E(a) =
  * [4 sin^3 a / (3 (2a - sin 2a)) - cos a] / (2 sin a), its centroid's
- * distance from the chord over the chord, with their derivatives; sa, ca
- * are sin a, cos a.  Both are odd, ~ a/6 and a/10: below |a| = 0.01 their
+ * distance from the chord over the chord, with their derivatives; sr, cr
+ * are sin a, cos a times some c > 0, ic2 = 1/c^2 and isr = 1/sr.  Both are odd, ~ a/6 and a/10: below |a| = 0.01 their
  * Taylor series (to a^7, the next term below 1e-16 relative) replace the
  * cancelling closed forms. */
-static void seg_GE(double a, double sa, double ca, double is, double *G, double *dG, double *E,
-                   double *dE)
+static void seg_GE(double a, double sr, double cr, double ic2, double isr, double *G, double *dG,
+                   double *E, double *dE)
 {
     double a2 = a * a;
     if (fabs(a) < 0.01) {
@@ -180,14 +180,15 @@ static void seg_GE(double a, double sa, double ca, double is, double *G, double 
         *dE = 0.1 + a2 * (33.0 / 1050 + a2 * (5.0 / 875 + a2 * 8.092352092352093e-4));
         return;
     }
-    double u = 2.0 * a - 2.0 * sa * ca; /* 2a - sin 2a */
-    double iu = 1.0 / u; /* the only division (is = 1/sa comes from the caller) */
-    double s2 = sa * sa, s3 = s2 * sa, is2 = is * is;
+    /* in sa2 = sin^2 a = sr^2 / c2 and cot = cos a / sin a = cr / sr: no
+       square root of c2 is needed */
+    double sa2 = sr * sr * ic2, cot = cr * isr, is2 = isr * isr / ic2; /* 1 / sin^2 a */
+    double u = 2.0 * a - 2.0 * sa2 * cot;                             /* 2a - sin 2a */
+    double iu = 1.0 / u; /* the only division (ic2, isr come from the caller) */
     *G = 0.125 * u * is2;
-    *dG = 0.5 - 0.25 * u * ca * is2 * is;
-    double q = (4.0 / 3.0) * s3 * iu, dq = -(4.0 / 3.0) * s2 * (4.0 * s3 - 3.0 * ca * u) * iu * iu;
-    *E = 0.5 * (q - ca) * is;
-    *dE = 0.5 * (dq + sa) * is - *E * ca * is;
+    *dG = 0.5 - 0.25 * u * cot * is2;
+    *E = (2.0 / 3.0) * sa2 * iu - 0.5 * cot;
+    *dE = 0.5 - (2.0 / 3.0) * (4.0 * sa2 * sa2 - 3.0 * sa2 * cot * u) * iu * iu - *E * cot;
 }
 
 static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, int want_dv,
@@ -200,10 +201,10 @@ int torus_bridge_at(const torus_setup *s, double psi, int want_dv, torus_bridge 
     return bridge_at_cs(s, psi, cos(psi), sin(psi), want_dv, NULL, b);
 }
 
-/* half_turning: atan2(sa, ca); or, given the bridge prev of a nearby psi
- * (its half0, chalf, shalf), prev's angle plus the small angle between the
- * two directions, by the series of atan (no call of atan2 for the last
- * steps of a solve). */
+/* half_turning: atan2(sa, ca) (sa, ca: sin and cos times any c > 0); or,
+ * given the bridge prev of a nearby psi (its half0, chalf, shalf), prev's
+ * angle plus the small angle between the two directions, by the series of
+ * atan (no call of atan2 for the last steps of a solve). */
 static double half_turning(const torus_bridge *prev, double sa, double ca)
 {
     if (prev) {
@@ -253,14 +254,14 @@ static int bridge_value(const torus_setup *s, double psi, double c, double sn,
        directly (not after iM: a division less on the way to the volume) */
     double hB = X < 0.0 ? r * Y * Y / (M * (M - X)) : r * (M + X) * iM;
     double yA = sn, yB = r * schi, dx = s->d + hA + hB, dy = yB - yA;
-    double c2 = dx * dx + dy * dy, ch = sqrt(c2), ich = 1.0 / ch;
-    /* half-turning: the angle from the tangent at A, (my, -mx), to the chord */
-    double cr = my * dx - mx * dy, sr = my * dy + mx * dx; /* times ch */
-    double ca_ = cr * ich, sa_ = sr * ich, isa = ch / sr;  /* isa = 1/sa_ */
-    double al = half_turning(prev, sa_, ca_);
+    double c2 = dx * dx + dy * dy, ic2 = 1.0 / c2;
+    /* half-turning: the angle from the tangent at A, (my, -mx), to the
+       chord, from its cos and sin times the chord's length */
+    double cr = my * dx - mx * dy, sr = my * dy + mx * dx, isr = 1.0 / sr;
+    double al = half_turning(prev, sr, cr);
     b->half0 = al;
-    b->chalf = ca_;
-    b->shalf = sa_;
+    b->chalf = cr;
+    b->shalf = sr;
     /* a meridian turning past -360 deg (convex) or +360 (concave) wraps the
        half-turning: keep it continuous, with the sign of kappa */
     if (k < 0.0 && al > 0.0) al -= M_PI;
@@ -286,7 +287,7 @@ static int bridge_value(const torus_setup *s, double psi, double c, double sn,
         if (low && !(yA + (1.0 + my) / k > 0.0)) return 1;
     }
     double G, dG, E, dE;
-    seg_GE(al, sa_, ca_, isa, &G, &dG, &E, &dE);
+    seg_GE(al, sr, cr, ic2, isr, &G, &dG, &E, &dE);
     double ym = 0.5 * (yA + yB), S3 = yA * yA + yA * yB + yB * yB;
     double seg = c2 * G * (ym - E * dx);
     double capA = hA * hA * (3.0 - hA) / 3.0, capB = hB * hB * (3.0 * r - hB) / 3.0;
@@ -362,7 +363,8 @@ static int bridge_at_cs(const torus_setup *s, double psi, double c, double sn, i
  * and a bridge wetting up to y_c holds pi (d Y + k Y^2 / 2), Y = y_c^2,
  * less the circular segment that its meniscus (chord h, turning pi -
  * theta_a - theta_b - psi - chi) cuts from the cylinder y < y_c: one
- * fixed-point correction for it. */
+ * fixed-point correction for it (Y of the volume plus the segment's by one
+ * Newton step of the quadratic: no second square root). */
 static double thin_gap_psi(const torus_setup *s, double V)
 {
     double k = 0.5 * (1.0 + 1.0 / s->r), d = s->d, Vp = V / M_PI;
@@ -371,11 +373,12 @@ static double thin_gap_psi(const torus_setup *s, double V)
     if (fabs(al) < 0.5 * M_PI) {
         double G, dG, E, dE;
         double sal = sin(al);
-        seg_GE(al, sal, cos(al), 1.0 / sal, &G, &dG, &E, &dE);
-        double Vt = V + 2.0 * M_PI * yc * h * h * G;
-        if (Vt > 0.0) {
-            Vp = Vt / M_PI;
-            Y = 2.0 * Vp / (d + sqrt(d * d + 2.0 * k * Vp));
+        seg_GE(al, sal, cos(al), 1.0, 1.0 / sal, &G, &dG, &E, &dE);
+        double dV = 2.0 * yc * h * h * G; /* the segment's volume / pi */
+        /* Y for V + pi dV: a Newton step on pi (d Y + k Y^2 / 2) from Y */
+        double Yn = Y + dV / (d + k * Y);
+        if (Yn > 0.0) {
+            Y = Yn;
             yc = sqrt(Y);
         }
     }

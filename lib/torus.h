@@ -102,8 +102,9 @@ typedef struct {
     double cchi, schi, hB;      /* chi on B, and hB = r (1 - cos chi) */
     double turn;                /* Delta, the meridian's turning from A to B */
     double half0, chalf, shalf; /* the half-turning as atan2(shalf, chalf)
-                                   gives it, before its wrap onto the branch
-                                   (torus.c: a solve's next point follows it) */
+                                   gives it (their ratio is what counts),
+                                   before its wrap onto the branch (torus.c:
+                                   a solve's next point follows it) */
     double volume, dvolume;     /* V*(psi) and its derivative in psi */
 } torus_bridge;
 
