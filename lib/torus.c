@@ -226,7 +226,7 @@ static double half_turning(const torus_bridge *prev, double sa, double ca)
 
 /* What bridge_dvolume needs of bridge_value's construction. */
 typedef struct {
-    double den, Qx, wx, wy, k1, det, nx, ny, M, dx, dy, c2, G, dG, E, dE, ym, S3;
+    double iden, Qx, wx, wy, k1, nx, ny, iM, dx, dy, c2, G, dG, E, dE, ym, S3;
 } bridge_parts;
 
 /* bridge_value: the bridge of filling angle psi (c = cos psi, sn = sin psi)
@@ -241,12 +241,13 @@ static int bridge_value(const torus_setup *s, double psi, double c, double sn,
     double hA = c > 0.0 ? sn * sn / (1.0 + c) : 1.0 - c;
     double mx = c * s->ca - sn * s->sa, my = sn * s->ca + c * s->sa; /* m_A */
     double num = s->ca - r * s->cb - L * mx, den = s->d * (s->d + 2.0 * r) + 2.0 * L * hA;
-    double k = -2.0 * num / den;
+    double iden = 1.0 / den, k = -2.0 * num * iden;
     double Qx = -(s->d + r + hA); /* P_A - O_B = (Qx, sn) */
     double wx = mx + k * Qx, wy = my + k * sn;
-    double k1 = k * r + s->cb, det = k1 * k1 + s->sb * s->sb;
-    /* n_B: the solution (X, Y) / det of the 2x2 system, normalised (det > 0
-       cancels: one division on the way, not three) */
+    double k1 = k * r + s->cb;
+    /* n_B: the solution (X, Y) / (k1^2 + sin^2 theta_b) of the 2x2 system,
+       normalised (the positive determinant cancels: one division on the
+       way, not three) */
     double X = k1 * wx - s->sb * wy, Y = s->sb * wx + k1 * wy, M = sqrt(X * X + Y * Y), iM = 1.0 / M;
     double nx = X * iM, ny = Y * iM;
     double cchi = -nx, schi = ny;
@@ -305,7 +306,7 @@ static int bridge_value(const torus_setup *s, double psi, double c, double sn,
     b->volume = M_PI * (dx * S3 / 3.0 - 2.0 * seg - capA - capB);
     b->dvolume = 0.0;
     if (!(isfinite(b->volume) && b->volume > 0.0)) return -1;
-    *p = (bridge_parts){den, Qx, wx, wy, k1, det, nx, ny, M, dx, dy, c2, G, dG, E, dE, ym, S3};
+    *p = (bridge_parts){iden, Qx, wx, wy, k1, nx, ny, iM, dx, dy, c2, G, dG, E, dE, ym, S3};
     return 0;
 }
 /* bridge_dvolume: b->dvolume of the bridge b that bridge_value made with
@@ -314,8 +315,8 @@ static int bridge_value(const torus_setup *s, double psi, double c, double sn,
 static void bridge_dvolume(const torus_setup *s, const bridge_parts *p, torus_bridge *b)
 {
     const double r = s->r, L = s->L;
-    const double den = p->den, Qx = p->Qx, wx = p->wx, wy = p->wy, k1 = p->k1, det = p->det;
-    const double nx = p->nx, ny = p->ny, nn = p->M / det, dx = p->dx, dy = p->dy, c2 = p->c2;
+    const double iden = p->iden, Qx = p->Qx, wx = p->wx, wy = p->wy, k1 = p->k1;
+    const double nx = p->nx, ny = p->ny, iM = p->iM, dx = p->dx, dy = p->dy, c2 = p->c2;
     const double G = p->G, dG = p->dG, E = p->E, dE = p->dE, ym = p->ym, S3 = p->S3;
     const double c = b->cpsi, sn = b->spsi, mx = b->cba, my = b->sba, k = b->kappa;
     const double hA = b->hA, hB = b->hB, cchi = b->cchi, schi = b->schi;
@@ -323,16 +324,15 @@ static void bridge_dvolume(const torus_setup *s, const bridge_parts *p, torus_br
     /* derivatives along psi */
     double dhA = sn, dmx = -my, dmy = mx;
     double dnum = -L * dmx, dden = 2.0 * L * dhA;
-    double dk = (-2.0 * dnum - k * dden) / den;
+    double dk = (-2.0 * dnum - k * dden) * iden;
     double dQx = -dhA;
     double dwx = dmx + dk * Qx + k * dQx, dwy = dmy + dk * sn + k * c;
-    double dk1 = dk * r, ddet = 2.0 * k1 * dk1;
-    double dnx = (dk1 * wx + k1 * dwx - s->sb * dwy - nx * nn * ddet) / (det * nn);
-    double dny = (s->sb * dwx + dk1 * wy + k1 * dwy - ny * nn * ddet) / (det * nn);
-    /* (n_B is a unit vector: keep only the tangential part of its change) */
-    double tang = dnx * ny - dny * nx;
-    dnx = tang * ny;
-    dny = -tang * nx;
+    double dk1 = dk * r;
+    /* n_B = (X, Y) / M: dn = (dX, dY) / M less its radial part (n_B is a
+       unit vector: only the tangential part of its change remains) */
+    double dX = dk1 * wx + k1 * dwx - s->sb * dwy, dY = s->sb * dwx + dk1 * wy + k1 * dwy;
+    double tang = (dX * ny - dY * nx) * iM;
+    double dnx = tang * ny, dny = -tang * nx;
     double dhB = r * dnx, dyA = c, dyB = r * dny;
     double ddx = dhA + dhB, ddy = dyB - dyA;
     double dc2 = 2.0 * (dx * ddx + dy * ddy);
