@@ -155,6 +155,13 @@ pendular_status pendular_scene_pairs(const pendular_scene *s, pendular_scene_res
 void pendular_scene_solve(const pendular_scene *s, pendular_scene_result *out, size_t begin,
                           size_t end, pendular_bridge_solver solve, void *ctx);
 
+/* pendular_scene_solve_all: pendular_scene_solve of every pair of out on
+ * threads threads at once (0: one per online core; the calling thread is
+ * one of them), each taking blocks of 256 pairs.  Returns the number of
+ * threads that ran (fewer when the pairs are few or a thread cannot start). */
+int pendular_scene_solve_all(const pendular_scene *s, pendular_scene_result *out, int threads,
+                             pendular_bridge_solver solve, void *ctx);
+
 /* pendular_scene_finish: after every pair is solved, drop pairs that did not
  * form a bridge (volume_per_bridge beyond rupture), sum the net forces and
  * the counts, and set effects.  Returns the first failed bridge's status
@@ -180,7 +187,9 @@ pendular_scene_id *pendular_scene_ids(const pendular_particle *p, size_t n);
  * sorted ids, or -1. */
 long long pendular_scene_find_id(const pendular_scene_id *ids, size_t n, long long id);
 
-/* pendular_scene_run: pairs, solve (on the calling thread) and finish. */
+/* pendular_scene_run: pairs, solve (on every online core:
+ * pendular_scene_solve_all, so solve is called from several threads) and
+ * finish. */
 pendular_status pendular_scene_run(const pendular_scene *s, pendular_bridge_solver solve,
                                    void *ctx, pendular_scene_result *out);
 

@@ -7,10 +7,13 @@
  * (or the callback's); nothing here knows a model's equations.
  */
 #include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "auto.h"
 #include "model.h"
@@ -454,10 +457,9 @@ static pendular_status find_pairs(const pendular_scene *s, double reach, pair_ve
                         const entry *q = &e[k];
                         if (q->c[0] != x || q->c[1] != y || q->c[2] != z) continue;
                         out->pairs_examined++;
-                        double d2 = 0.0;
-                        for (int m = 0; m < 3; m++) d2 += (q->x[m] - a->x[m]) * (q->x[m] - a->x[m]);
-                        double lim = a->r + q->r + reach;
-                        if (d2 > lim * lim) continue;
+                        double ex = q->x[0] - a->x[0], ey = q->x[1] - a->x[1],
+                               ez = q->x[2] - a->x[2], lim = a->r + q->r + reach;
+                        if (ex * ex + ey * ey + ez * ez > lim * lim) continue;
                         size_t i = a->index < q->index ? a->index : q->index;
                         size_t j = a->index < q->index ? q->index : a->index;
                         pendular_scene_pair *p = push(pv);
@@ -729,6 +731,45 @@ void pendular_scene_solve(const pendular_scene *s, pendular_scene_result *out, s
             solve_pair(s, &out->pairs[k], direct_solver, NULL, NULL);
 }
 
+/* The solve threads' shared state: the next block of pairs to take. */
+#define SOLVE_BLOCK 256
+#define SOLVE_MAX_THREADS 64
+typedef struct {
+    const pendular_scene *s;
+    pendular_scene_result *out;
+    pendular_bridge_solver solve;
+    void *ctx;
+    atomic_size_t next;
+} solve_work;
+
+/* solve_blocks: solve blocks of SOLVE_BLOCK pairs until none is left. */
+static void *solve_blocks(void *arg)
+{
+    solve_work *w = arg;
+    for (size_t b; (b = atomic_fetch_add(&w->next, SOLVE_BLOCK)) < w->out->n_pairs;)
+        pendular_scene_solve(w->s, w->out, b, b + SOLVE_BLOCK, w->solve, w->ctx);
+    return NULL;
+}
+
+/* pendular_scene_solve_all: see pendular_scene.h. */
+int pendular_scene_solve_all(const pendular_scene *s, pendular_scene_result *out, int threads,
+                             pendular_bridge_solver solve, void *ctx)
+{
+    solve_work w = {s, out, solve, ctx, 0};
+    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+    size_t want = out->n_pairs / SOLVE_BLOCK + 1;
+    size_t n = threads > 0 ? (size_t)threads : ncpu > 1 ? (size_t)ncpu : 1;
+    if (n > want) n = want;
+    if (n > SOLVE_MAX_THREADS) n = SOLVE_MAX_THREADS;
+    pthread_t th[SOLVE_MAX_THREADS];
+    size_t started = 0;
+    for (size_t i = 1; i < n; i++) /* a thread that cannot start leaves its share to us */
+        if (pthread_create(&th[started], NULL, solve_blocks, &w) == 0) started++;
+    solve_blocks(&w);
+    for (size_t i = 0; i < started; i++) pthread_join(th[i], NULL);
+    return (int)started + 1;
+}
+
 /* pair_failure: out->error for the failed pair k (solved again, on this
  * thread, to recover its message), the field naming the scene's input. */
 static pendular_status pair_failure(const pendular_scene *s, pendular_scene_result *out, size_t k,
@@ -809,7 +850,7 @@ pendular_status pendular_scene_run(const pendular_scene *s, pendular_bridge_solv
 {
     pendular_status st = pendular_scene_pairs(s, out);
     if (st) return st;
-    pendular_scene_solve(s, out, 0, out->n_pairs, solve, ctx);
+    pendular_scene_solve_all(s, out, 0, solve, ctx);
     return pendular_scene_finish(s, out, solve, ctx);
 }
 

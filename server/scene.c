@@ -11,20 +11,14 @@
  * form of each bridge, so its numbers equal the CLI's where that rounding
  * changes nothing.
  */
-#include <pthread.h>
-#include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "errors.h"
 #include "input.h"
 #include "pendular_scene.h"
 #include "solve.h"
-
-#define BLOCK 256      /* pairs a worker takes at a time */
-#define MAX_THREADS 64
 
 /* daemon_bridge: a pendular_bridge_solver through the daemon's solve path:
  * the bridge as a /force request (canonical, cached), then the effects. */
@@ -42,42 +36,6 @@ static pendular_status daemon_bridge(void *arg, const pendular_case *c, const pe
     if (!in.o.rupture) in.o.rupture = def.rupture;
     pendular_error e;
     return pd_solve_force_status(ctx, &in, out, cached, &e);
-}
-
-/* The solve threads' shared state. */
-typedef struct {
-    const pd_context *ctx;
-    const pendular_scene *s;
-    pendular_scene_result *r;
-    atomic_size_t next;
-} work;
-
-/* worker: solve blocks of BLOCK pairs until none is left. */
-static void *worker(void *arg)
-{
-    work *w = arg;
-    for (;;) {
-        size_t b = atomic_fetch_add(&w->next, BLOCK);
-        if (b >= w->r->n_pairs) return NULL;
-        pendular_scene_solve(w->s, w->r, b, b + BLOCK, daemon_bridge, (void *)(uintptr_t)w->ctx);
-    }
-}
-
-/* solve_all: every pair of r, on the online cores (the calling thread is
- * one of them). */
-static void solve_all(const pd_context *ctx, const pendular_scene *s, pendular_scene_result *r)
-{
-    work w = {ctx, s, r, 0};
-    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
-    size_t want = r->n_pairs / BLOCK + 1, n = ncpu > 1 ? (size_t)ncpu : 1;
-    if (n > want) n = want;
-    if (n > MAX_THREADS) n = MAX_THREADS;
-    pthread_t th[MAX_THREADS];
-    size_t started = 0;
-    for (size_t i = 1; i < n; i++) /* a thread that cannot start leaves its share to us */
-        if (pthread_create(&th[started], NULL, worker, &w) == 0) started++;
-    worker(&w);
-    for (size_t i = 0; i < started; i++) pthread_join(th[i], NULL);
 }
 
 /* wants_csv: 1 if the Accept header asks for text/csv. */
@@ -108,7 +66,7 @@ void pd_handle_scene(const pd_context *ctx, const pd_request *req, pd_reply *out
         pd_reply_lib_error(out, &r.error, NULL);
         goto done;
     }
-    solve_all(ctx, &in.scene, &r);
+    pendular_scene_solve_all(&in.scene, &r, 0, daemon_bridge, (void *)(uintptr_t)ctx);
     if (pendular_scene_finish(&in.scene, &r, daemon_bridge, (void *)(uintptr_t)ctx) != PENDULAR_OK) {
         pd_reply_lib_error(out, &r.error, NULL);
         goto done;

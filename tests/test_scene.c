@@ -13,9 +13,6 @@
  */
 #include "testutil.h"
 
-#include <pthread.h>
-#include <stdatomic.h>
-
 #include "pendular_scene.h"
 
 /* rnd: a uniform number in [0, 1) from a 64-bit LCG (fixed seeds). */
@@ -669,22 +666,6 @@ static void test_empty(void **state)
     }
 }
 
-/* The state of the threads of test_ten_thousand: every one solves the
- * blocks of 64 pairs it takes. */
-typedef struct {
-    const pendular_scene *s;
-    pendular_scene_result *r;
-    atomic_size_t next;
-} blocks;
-
-static void *solve_blocks(void *arg)
-{
-    blocks *w = arg;
-    for (size_t b; (b = atomic_fetch_add(&w->next, 64)) < w->r->n_pairs;)
-        pendular_scene_solve(w->s, w->r, b, b + 64, NULL, NULL);
-    return NULL;
-}
-
 /* 10^4 particles: the grid against brute force, net forces zero; solved on
  * four threads at once, the same bits as on one. */
 static void test_ten_thousand(void **state)
@@ -700,10 +681,7 @@ static void test_ten_thousand(void **state)
     assert_true(r.pairs_examined < 40 * n);
     check_net_zero(&s, &r);
     assert_int_equal(pendular_scene_pairs(&s, &t), PENDULAR_OK);
-    blocks w = {&s, &t, 0};
-    pthread_t th[4];
-    for (int i = 0; i < 4; i++) assert_int_equal(pthread_create(&th[i], NULL, solve_blocks, &w), 0);
-    for (int i = 0; i < 4; i++) pthread_join(th[i], NULL);
+    assert_int_equal(pendular_scene_solve_all(&s, &t, 4, NULL, NULL), 4);
     assert_int_equal(pendular_scene_finish(&s, &t, NULL, NULL), PENDULAR_OK);
     assert_int_equal(t.n_pairs, r.n_pairs);
     for (size_t k = 0; k < r.n_pairs; k++) assert_true(t.pairs[k].force == r.pairs[k].force);

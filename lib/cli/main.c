@@ -635,7 +635,7 @@ static int cmd_scene(int argc, char **argv)
     pendular_sbuf b = {NULL, 0, 0, 0, 0};
     memset(&r, 0, sizeof r);
     memset(&e, 0, sizeof e);
-    double t0 = (double)clock();
+    double t0 = pendular_clock(); /* wall time: the bridges are solved on every core */
     int failed = 1;
     if (!doc) {
         pendular_write_error_json(&b, "internal_error", NULL, "out of memory reading the scene");
@@ -645,8 +645,7 @@ static int cmd_scene(int argc, char **argv)
         pendular_write_error_json(&b, pendular_error_code(&r.error), r.error.field, r.error.message);
     } else {
         body = csv ? pendular_scene_write_csv(&in.scene, &r, &len)
-                   : pendular_scene_write_json(&in.scene, &r, ((double)clock() - t0) / CLOCKS_PER_SEC,
-                                               &len);
+                   : pendular_scene_write_json(&in.scene, &r, pendular_clock() - t0, &len);
         failed = body == NULL;
         if (!body) pendular_write_error_json(&b, "internal_error", NULL, "out of memory writing");
     }

@@ -13,8 +13,9 @@
  * TIMED, each between two CLOCK_MONOTONIC readings, best of 3 runs:
  *   parse   pendular_scene_read_json (jansson)
  *   search  pendular_scene_pairs (validation and the cell-grid pair search)
- *   solve   pendular_scene_solve on T threads (T = online cores), each
- *           taking blocks of 512 pairs, then pendular_scene_finish
+ *   solve   pendular_scene_solve_all on T threads (T = online cores; the
+ *           threads that ran are the "thr" column), then
+ *           pendular_scene_finish
  *   write   pendular_scene_write_json (the response body)
  * for each model, with its default settings ("auto" once: near rupture it
  * chooses young-laplace, ~1 ms a bridge; the models it chose are listed).
@@ -24,8 +25,6 @@
  * threads) per pair, which a loaded machine inflates less.
  */
 #include <math.h>
-#include <pthread.h>
-#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,7 +38,6 @@
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-#define BLOCK 512
 
 /* now_s: CLOCK_MONOTONIC in seconds. */
 static double now_s(void)
@@ -140,28 +138,11 @@ static char *make_scene_json(size_t *len)
     return s;
 }
 
-/* The solve threads' shared state. */
-typedef struct {
-    const pendular_scene *s;
-    pendular_scene_result *r;
-    atomic_size_t next;
-} work;
-
-/* worker: solve blocks of BLOCK pairs until none is left. */
-static void *worker(void *arg)
-{
-    work *w = arg;
-    for (;;) {
-        size_t b = atomic_fetch_add(&w->next, BLOCK);
-        if (b >= w->r->n_pairs) return NULL;
-        pendular_scene_solve(w->s, w->r, b, b + BLOCK, NULL, NULL);
-    }
-}
-
 /* One run's timings. */
 typedef struct {
     double parse, search, solve, write, total;
     double solve_cpu; /* CPU seconds of the solve, all threads */
+    int threads;      /* the solve threads that ran */
     size_t candidates, bridges, examined, bytes;
     const char *chosen[8]; /* the models that answered, and how many bridges each */
     size_t n_chosen[8];
@@ -188,10 +169,7 @@ static int run_once(const char *doc, size_t len, const char *model, int nthreads
         return -1;
     }
     double t2 = now_s(), c2 = cpu_s();
-    work w = {&in.scene, &r, 0};
-    pthread_t th[64];
-    for (int i = 0; i < nthreads; i++) pthread_create(&th[i], NULL, worker, &w);
-    for (int i = 0; i < nthreads; i++) pthread_join(th[i], NULL);
+    t->threads = pendular_scene_solve_all(&in.scene, &r, nthreads, NULL, NULL);
     t->candidates = r.n_pairs;
     pendular_status st = pendular_scene_finish(&in.scene, &r, NULL, NULL);
     double t3 = now_s();
@@ -231,8 +209,8 @@ int main(void)
     size_t len;
     char *doc = make_scene_json(&len);
     printf("solve threads: %d\n", nthreads);
-    printf("%-12s %9s %9s %8s %8s %8s %8s %8s %11s %11s %7s %7s %7s %7s %7s\n", "model",
-           "examined", "bridges", "parse s", "search s", "solve s", "write s", "total s",
+    printf("%-12s %9s %9s %3s %8s %8s %8s %8s %8s %11s %11s %7s %7s %7s %7s %7s\n", "model",
+           "examined", "bridges", "thr", "parse s", "search s", "solve s", "write s", "total s",
            "bridges/s", "cpu us/brid", "parse%", "search%", "solve%", "write%", "json%");
     int rc = 0;
     for (size_t m = 0; m < sizeof models / sizeof models[0]; m++) {
@@ -246,9 +224,9 @@ int main(void)
             if (rep == 0 || t.total < best.total) best = t;
         }
         if (rc) break;
-        printf("%-12s %9zu %9zu %8.3f %8.3f %8.3f %8.3f %8.3f %11.4g %11.3f %6.1f%% %6.1f%% "
+        printf("%-12s %9zu %9zu %3d %8.3f %8.3f %8.3f %8.3f %8.3f %11.4g %11.3f %6.1f%% %6.1f%% "
                "%6.1f%% %6.1f%% %6.1f%%\n",
-               models[m], best.examined, best.bridges, best.parse, best.search, best.solve,
+               models[m], best.examined, best.bridges, best.threads, best.parse, best.search, best.solve,
                best.write, best.total, (double)best.candidates / best.solve,
                1e6 * best.solve_cpu / (double)best.candidates,
                100 * best.parse / best.total, 100 * best.search / best.total,
