@@ -28,8 +28,10 @@
  * iteration count: the work done before the failure).
  * A solve that does not converge is an error, never a quiet result.
  *
- * THREADS.  The library has no global mutable state: every function is
- * re-entrant and may be called from any number of threads at once.
+ * THREADS.  The library has no global mutable state (beyond two memos of
+ * the constant field table, written atomically on first use): every
+ * function is re-entrant and may be called from any number of threads at
+ * once.
  * No function allocates on the heap, except the growing string builder of
  * text.h when the caller asks for one.
  */
