@@ -20,7 +20,8 @@ void pd_handle_force(const pd_context *ctx, const pd_request *req, pd_reply *out
     int cached = 0;
     if (pd_parse_input(req, PD_FORCE, &in, out) || pd_solve_force(ctx, &in, &res, &cached, out))
         return;
-    pendular_sbuf b = {NULL, 0, 0, 0, 0};
+    pendular_sbuf b = {malloc(1024), 0, 1024, 0, 0}; /* a result is ~600 bytes: no regrowth */
+    if (!b.buf) b.failed = 1;
     int csv = pd_wants_csv(req->accept);
     if (csv) {
         pendular_write_result_csv_header(&b);

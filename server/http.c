@@ -49,6 +49,7 @@
 #include "http.h"
 #include "metrics.h"
 #include "routes.h"
+#include "text.h"
 
 #define DISCARD_MAX (16u * 1024u * 1024u) /* bytes read and dropped after 413 */
 #define GZIP_MIN 512u                      /* smaller bodies are sent as they are */
@@ -242,8 +243,18 @@ static void set_request_id(pd_http *h, req_state *st, const char *given)
         memcpy(st->id, given, n + 1);
         return;
     }
-    snprintf(st->id, sizeof st->id, "%016llx",
-             (unsigned long long)atomic_fetch_add(&h->next_id, 1));
+    static const char hex[] = "0123456789abcdef";
+    unsigned long long v = atomic_fetch_add(&h->next_id, 1);
+    for (int i = 15; i >= 0; i--, v >>= 4) st->id[i] = hex[v & 15u]; /* "%016llx" */
+    st->id[16] = '\0';
+}
+
+/* copy_cut: dst = src cut to cap - 1 bytes (what snprintf "%s" keeps). */
+static void copy_cut(char *dst, size_t cap, const char *src)
+{
+    size_t n = strnlen(src, cap - 1);
+    memcpy(dst, src, n);
+    dst[n] = '\0';
 }
 
 /* body_cap: the largest body st's route takes. */
@@ -270,8 +281,8 @@ static enum MHD_Result begin(pd_http *h, struct MHD_Connection *conn, const char
     st->h = h;
     st->t0 = pd_now_ns();
     st->cache = -1;
-    snprintf(st->method, sizeof st->method, "%s", method);
-    snprintf(st->path, sizeof st->path, "%s", url);
+    copy_cut(st->method, sizeof st->method, method);
+    copy_cut(st->path, sizeof st->path, url);
     set_request_id(h, st, MHD_lookup_connection_value(conn, MHD_HEADER_KIND, "X-Request-Id"));
     st->route = pd_route_find(method, url, &st->allow);
     st->endpoint = pd_metrics_endpoint(url);
@@ -370,13 +381,26 @@ static void completed_cb(void *cls, struct MHD_Connection *conn, void **req_cls,
     uint64_t us = (pd_now_ns() - st->t0) / 1000u;
     pd_metrics_request(h->cfg.ctx.metrics, st->endpoint, st->status);
     if (h->cfg.log_requests) {
+        /* "METHOD PATH STATUS USus cache=hit|miss|- id=ID[ aborted]\n", written
+         * with the string builder (text.h; a printf was ~2 500 instructions);
+         * the fields' sizes bound the line well below the buffer */
         char line[320];
-        int n = snprintf(line, sizeof line, "%s %s %u %lluus cache=%s id=%s%s\n", st->method,
-                         st->path, st->status, (unsigned long long)us,
-                         st->cache < 0 ? "-" : st->cache ? "hit" : "miss", st->id,
-                         toe == MHD_REQUEST_TERMINATED_COMPLETED_OK ? "" : " aborted");
-        if (n > 0) {
-            ssize_t w = write(2, line, (size_t)n < sizeof line ? (size_t)n : sizeof line - 1);
+        pendular_sbuf b = {line, 0, sizeof line, 0, 1};
+        pendular_sb_str(&b, st->method);
+        PENDULAR_SB_LIT(&b, " ");
+        pendular_sb_str(&b, st->path);
+        PENDULAR_SB_LIT(&b, " ");
+        pendular_sb_int(&b, st->status);
+        PENDULAR_SB_LIT(&b, " ");
+        pendular_sb_int(&b, (long long)us);
+        PENDULAR_SB_LIT(&b, "us cache=");
+        pendular_sb_str(&b, st->cache < 0 ? "-" : st->cache ? "hit" : "miss");
+        PENDULAR_SB_LIT(&b, " id=");
+        pendular_sb_str(&b, st->id);
+        if (toe != MHD_REQUEST_TERMINATED_COMPLETED_OK) PENDULAR_SB_LIT(&b, " aborted");
+        PENDULAR_SB_LIT(&b, "\n");
+        if (!b.failed) {
+            ssize_t w = write(2, line, b.len);
             (void)w;
         }
     }
