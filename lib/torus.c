@@ -371,9 +371,13 @@ static double thin_gap_psi(const torus_setup *s, double V)
     double Y = 2.0 * Vp / (d + sqrt(d * d + 2.0 * k * Vp)), yc = sqrt(Y);
     double h = d + k * Y, al = 0.5 * (M_PI - s->ta - s->tb - yc * (1.0 + 1.0 / s->r));
     if (fabs(al) < 0.5 * M_PI) {
-        double G, dG, E, dE;
-        double sal = sin(al);
-        seg_GE(al, sal, cos(al), 1.0, 1.0 / sal, &G, &dG, &E, &dE);
+        /* sin and cos of |al| < pi/2 by their Taylor polynomials to al^9 and
+           al^10 (errors below 4e-6 and 5e-7: ample for a starting guess,
+           and shorter than the library's sin and cos) */
+        double G, dG, E, dE, a2 = al * al;
+        double sal = al * (1.0 - a2 / 6 * (1.0 - a2 / 20 * (1.0 - a2 / 42 * (1.0 - a2 / 72))));
+        double cal = 1.0 - a2 / 2 * (1.0 - a2 / 12 * (1.0 - a2 / 30 * (1.0 - a2 / 56 * (1.0 - a2 / 90))));
+        seg_GE(al, sal, cal, 1.0, 1.0 / sal, &G, &dG, &E, &dE);
         double dV = 2.0 * yc * h * h * G; /* the segment's volume / pi */
         /* Y for V + pi dV: a Newton step on pi (d Y + k Y^2 / 2) from Y */
         double Yn = Y + dV / (d + k * Y);
@@ -404,9 +408,14 @@ static double log_ratio(double v, double w)
  * to h^12: the rest below 1e-22). */
 static void turn_by(double h, double *c, double *sn)
 {
-    double h2 = h * h;
-    double ch = 1.0 - h2 / 2 * (1.0 - h2 / 12 * (1.0 - h2 / 30 * (1.0 - h2 / 56 * (1.0 - h2 / 90 * (1.0 - h2 / 132)))));
-    double sh = h * (1.0 - h2 / 6 * (1.0 - h2 / 20 * (1.0 - h2 / 42 * (1.0 - h2 / 72 * (1.0 - h2 / 110)))));
+    double h2 = h * h, ch, sh;
+    if (fabs(h) < 1e-3) { /* the last steps: terms to h^6 (the rest below 1e-25) */
+        ch = 1.0 - h2 / 2 * (1.0 - h2 / 12 * (1.0 - h2 / 30));
+        sh = h * (1.0 - h2 / 6 * (1.0 - h2 / 20 * (1.0 - h2 / 42)));
+    } else {
+        ch = 1.0 - h2 / 2 * (1.0 - h2 / 12 * (1.0 - h2 / 30 * (1.0 - h2 / 56 * (1.0 - h2 / 90 * (1.0 - h2 / 132)))));
+        sh = h * (1.0 - h2 / 6 * (1.0 - h2 / 20 * (1.0 - h2 / 42 * (1.0 - h2 / 72 * (1.0 - h2 / 110)))));
+    }
     double c0 = *c, s0 = *sn;
     *c = c0 * ch - s0 * sh;
     *sn = s0 * ch + c0 * sh;
