@@ -504,9 +504,9 @@ pendular_status pendular_scene_pairs(const pendular_scene *s, pendular_scene_res
         pv.n = s->n_bridges;
         out->pairs_examined = s->n_bridges;
     } else {
-        double reach;
-        if ((st = reach_of(s, s->volume_per_bridge, &reach, out))) return st;
-        if ((st = find_pairs(s, reach, &pv, out))) {
+        double reach = 0.0;
+        if ((st = reach_of(s, s->volume_per_bridge, &reach, out)) ||
+            (st = find_pairs(s, reach, &pv, out))) {
             free(pv.v);
             return st;
         }
