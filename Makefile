@@ -5,6 +5,7 @@
 #   make bench      accuracy-vs-time table      make bench-http   wrk against the daemon
 #   make table      regenerate lib/yl_table.bin (the young-laplace-table model's data)
 #   make bounds     regenerate lib/auto_bounds.c (error bounds per model and region)
+#   make autorefs   regenerate tests/data/auto_refs.csv (test_auto's young-laplace references)
 #   make asan       the test suite under ASan+UBSan   make leakcheck   valgrind
 #                   (TESTS="test_scene ..." : only those tests, for make test too)
 #   make fuzz       libFuzzer targets for a bounded time   make lint   cppcheck
@@ -42,7 +43,7 @@ BENCH_BIN  := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 SRV_LIBS   := -lmicrohttpd -ljansson -lsqlite3 -lz -lpthread
 TEST_LIBS  := -lcmocka -lcurl $(SRV_LIBS)
 
-.PHONY: test-browser shared man install uninstall all lib cli server tests test table bounds run bench bench-http asan leakcheck fuzz fuzz-smoke lint clean deps
+.PHONY: test-browser shared man install uninstall all lib cli server tests test table bounds autorefs run bench bench-http asan leakcheck fuzz fuzz-smoke lint clean deps
 all: lib cli server
 
 lib: $(B)/libpendular.a shared
@@ -90,7 +91,12 @@ $(B)/tools/gen_yl_table: tools/gen_yl_table.c $(filter-out %/yl_table_data.o,$(L
 # Regenerate lib/auto_bounds.c: every model's error bounds per region, from
 # fresh random cases against young-laplace (a few minutes).
 bounds: $(B)/bench/bounds
-	./$(B)/bench/bounds lib/auto_bounds.c
+	./$(B)/bench/bounds lib/auto_bounds.c 12000 1
+
+# Regenerate tests/data/auto_refs.csv: young-laplace on 10^4 fresh random
+# cases (seed 3), the references of test_auto (about 10 minutes on 2 cores).
+autorefs: $(B)/bench/bounds
+	./$(B)/bench/bounds - 10000 3 tests/data/auto_refs.csv
 
 # Regenerate lib/yl_table.bin from the young-laplace model (minutes).
 table: $(B)/tools/gen_yl_table

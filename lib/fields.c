@@ -276,7 +276,7 @@ static int choice_index(const pendular_field *f, const char *name, size_t n)
 {
     const char *c;
     for (size_t i = 0; (c = f->choice(i)) != NULL; i++)
-        if (strncmp(c, name, n) == 0 && c[n] == '\0') return (int)i;
+        if (c[0] == name[0] && strncmp(c, name, n) == 0 && c[n] == '\0') return (int)i;
     return -1;
 }
 

@@ -35,7 +35,8 @@ const pendular_model_type *pendular_model_find(const char *name)
 {
     if (name == NULL) return models[0];
     for (size_t i = 0; i < pendular_model_count(); i++)
-        if (strcmp(models[i]->name, name) == 0) return models[i];
+        if (models[i]->name[0] == name[0] && strcmp(models[i]->name, name) == 0)
+            return models[i]; /* the first letter first: a lookup per solve */
     return NULL;
 }
 

@@ -1,14 +1,18 @@
 /*
  * autocases.h — the random cases on which the error bounds of lib/auto_bounds.c
  * are fitted (tests/bench/bounds.c, seed 1) and checked (the bench, seed 2;
- * tests/test_auto.c, seed 3): the domain where the bounds are measured
- * (auto.h), drawn off any grid.
- *   log10 r ~ U[-1, 0], theta_a, theta_b ~ U[0, 90),
- *   log10(V* / r^3) ~ U[log10 1e-8, log10 0.098],
- *   d ~ U[0, 1] x min(D_Lian, 1.1 D_YL) with D_YL the tabulated young-laplace
- *   stability limit where the table has it (so that about one case in ten
- *   lies beyond the limit, where young-laplace's "no bridge" costs a walk
- *   along the whole bridge family), else D_Lian.
+ * tests/data/auto_refs.csv for tests/test_auto.c, seed 3), drawn off any
+ * grid.  Half the cases come from the core domain, half from the wider one
+ * (auto.h, REGIONS), so that both are sampled densely:
+ *   core   log10 r ~ U[-1, 0], theta_a, theta_b ~ U[0, 90),
+ *          log10(V* / r^3) ~ U[log10 1e-8, log10 0.098];
+ *   wide   log10 r ~ U[-2, 0], theta_a, theta_b ~ U[0, 170),
+ *          log10(V* / r^3) ~ U[-8, 0];
+ *   both   d ~ U[0, 1] x min(D_Lian, 1.1 D_YL) with D_YL the tabulated
+ *          young-laplace stability limit where the table has it (so that
+ *          about one case in ten lies beyond the limit, where young-laplace's
+ *          "no bridge" costs a walk along the whole bridge family), else
+ *          D_Lian.
  */
 #ifndef PENDULAR_AUTOCASES_H
 #define PENDULAR_AUTOCASES_H
@@ -37,10 +41,13 @@ static inline unsigned long long autocase_seed(unsigned long long k)
 static inline pendular_ncase autocase_draw(unsigned long long *s)
 {
     pendular_ncase nc;
-    nc.radius_ratio = pow(10.0, -autocase_uniform(s));
-    nc.contact_angle_a = 90.0 * autocase_uniform(s);
-    nc.contact_angle_b = 90.0 * autocase_uniform(s);
-    double r = nc.radius_ratio, lo = log10(1e-8), hi = log10(0.098);
+    int wide = autocase_uniform(s) >= 0.5;
+    double lr = wide ? 2.0 : 1.0, tmax = wide ? 170.0 : 90.0;
+    double lo = log10(1e-8), hi = wide ? 0.0 : log10(0.098);
+    nc.radius_ratio = pow(10.0, -lr * autocase_uniform(s));
+    nc.contact_angle_a = tmax * autocase_uniform(s);
+    nc.contact_angle_b = tmax * autocase_uniform(s);
+    double r = nc.radius_ratio;
     nc.volume = pow(10.0, lo + (hi - lo) * autocase_uniform(s)) * r * r * r;
     nc.separation = 0.0;
     double D = pendular_lian_distance(&nc), Dy;
