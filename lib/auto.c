@@ -20,6 +20,7 @@
  * the chosen model's solve is called directly.
  */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "auto.h"
@@ -77,12 +78,19 @@ int pendular_auto_candidate(const char *name)
 
 /* The limit table's axes (auto.h): r, theta_a, theta_b, w. */
 static const double q_lo[4] = {0.1, 0.0, 0.0, 0.01}, q_hi[4] = {1.0, 80.0, 80.0, 0.56};
-static const int q_n[4] = {AUTO_QR, AUTO_QA, AUTO_QA, AUTO_QW};
 
-/* pendular_auto_sample_q: see auto.h. */
+/* pendular_auto_sample_q: see auto.h.  The nodes first (ylt_limit_of's q
+ * at each), then each cell the least of its 16 corners. */
 void pendular_auto_sample_q(float *q)
 {
+    enum { NN = AUTO_QR * AUTO_QA * AUTO_QA * AUTO_QW };
+    static const int n[4] = {AUTO_QR, AUTO_QA, AUTO_QA, AUTO_QW};
+    float *node = malloc(NN * sizeof *node);
     int k = 0;
+    if (node == NULL) {
+        memset(q, 0, AUTO_NQ * sizeof *q); /* no box: every case placed by Lian's distance */
+        return;
+    }
     for (int ir = 0; ir < AUTO_QR; ir++)
         for (int ia = 0; ia < AUTO_QA; ia++)
             for (int ib = 0; ib < AUTO_QA; ib++)
@@ -90,43 +98,45 @@ void pendular_auto_sample_q(float *q)
                     const int i[4] = {ir, ia, ib, iw};
                     double x[4];
                     for (int a = 0; a < 4; a++)
-                        x[a] = i[a] == q_n[a] - 1 ? q_hi[a]
-                                                  : q_lo[a] + (q_hi[a] - q_lo[a]) * i[a] / (q_n[a] - 1);
+                        x[a] = i[a] == n[a] - 1 ? q_hi[a]
+                                                : q_lo[a] + (q_hi[a] - q_lo[a]) * i[a] / (n[a] - 1);
                     double r = x[0], w = x[3], D;
                     pendular_ncase nc = {r, 0.0, w * w * w * w * r * r * r, x[1], x[2]};
-                    q[k++] = ylt_limit_of(&nc, &D, NULL) == PENDULAR_OK && D > 0.0
-                                 ? (float)(D / pendular_lian_distance(&nc))
-                                 : 0.0f;
+                    node[k++] = ylt_limit_of(&nc, &D, NULL) == PENDULAR_OK && D > 0.0
+                                    ? (float)(D / pendular_lian_distance(&nc))
+                                    : 0.0f;
                 }
+    k = 0;
+    for (int ir = 0; ir < AUTO_QR - 1; ir++)
+        for (int ia = 0; ia < AUTO_QA - 1; ia++)
+            for (int ib = 0; ib < AUTO_QA - 1; ib++)
+                for (int iw = 0; iw < AUTO_QW - 1; iw++) {
+                    float m = HUGE_VALF;
+                    for (int c = 0; c < 16; c++) {
+                        int j = (((ir + (c >> 3)) * AUTO_QA + ia + ((c >> 2) & 1)) * AUTO_QA + ib +
+                                 ((c >> 1) & 1)) * AUTO_QW + iw + (c & 1);
+                        m = node[j] < m ? node[j] : m;
+                    }
+                    q[k++] = m;
+                }
+    free(node);
 }
 
-/* limit_q: q = D_YL / D_Lian of nc interpolated in the limit table q (its
- * coordinates x), or 0 where the table has no value for it. */
+/* limit_q: the limit table's value for the cell of coordinates x (0: the
+ * cell has none, or x is outside the grid). */
 static double limit_q(const float *q, const double x[4])
 {
-    enum { SB = AUTO_QW, SA = AUTO_QW * AUTO_QA, SR = AUTO_QW * AUTO_QA * AUTO_QA };
     static const double scale[4] = {(AUTO_QR - 1) / 0.9, (AUTO_QA - 1) / 80.0,
                                     (AUTO_QA - 1) / 80.0, (AUTO_QW - 1) / 0.55};
-    static const int corner[8] = {0, SB, SA, SA + SB, SR, SR + SB, SR + SA, SR + SA + SB};
-    int i[4];
-    float f[4]; /* single precision: the table's, ample for placing a case */
+    static const int n[4] = {AUTO_QR - 1, AUTO_QA - 1, AUTO_QA - 1, AUTO_QW - 1};
+    int k = 0;
     for (int a = 0; a < 4; a++) {
         double t = (x[a] - q_lo[a]) * scale[a];
-        if (!(t >= 0.0 && t <= q_n[a] - 1)) return 0.0;
-        i[a] = (int)t;
-        if (i[a] > q_n[a] - 2) i[a] = q_n[a] - 2;
-        f[a] = (float)(t - i[a]);
+        if (!(t >= 0.0 && t <= n[a])) return 0.0;
+        int i = (int)t;
+        k = k * n[a] + (i < n[a] ? i : n[a] - 1);
     }
-    const float *p = q + i[0] * SR + i[1] * SA + i[2] * SB + i[3];
-    float v[8];
-    for (int c = 0; c < 8; c++) {
-        float lo = p[corner[c]], hi = p[corner[c] + 1];
-        if (!(lo > 0.0f && hi > 0.0f)) return 0.0;
-        v[c] = lo + f[3] * (hi - lo);
-    }
-    for (int c = 0; c < 4; c++) v[c] = v[2 * c] + f[2] * (v[2 * c + 1] - v[2 * c]);
-    for (int c = 0; c < 2; c++) v[c] = v[2 * c] + f[1] * (v[2 * c + 1] - v[2 * c]);
-    return (double)(v[0] + f[0] * (v[1] - v[0]));
+    return q[k];
 }
 
 /* pendular_auto_region_q: see auto.h.  The separation bin compares cubes
@@ -136,7 +146,7 @@ int pendular_auto_region_q(const pendular_ncase *nc, const float *q)
     static const double s3[5] = {0.2 * 0.2 * 0.2, 0.4 * 0.4 * 0.4, 0.6 * 0.6 * 0.6,
                                  0.75 * 0.75 * 0.75, 0.9 * 0.9 * 0.9};
     double ta = nc->contact_angle_a, tb = nc->contact_angle_b, r = nc->radius_ratio;
-    double tm = fmax(ta, tb), v = nc->volume / (r * r * r), d = nc->separation;
+    double tm = ta > tb ? ta : tb, v = nc->volume / (r * r * r), d = nc->separation;
     if (!(r >= 0.01 && v >= 1e-8 && v <= 1.0 && tm < 170.0)) return AUTO_OUTSIDE;
     int core = r >= 0.1 && v <= 0.098 && tm < 90.0;
     double qd = 0.0;
@@ -146,10 +156,10 @@ int pendular_auto_region_q(const pendular_ncase *nc, const float *q)
     }
     int box = qd > 0.0;
     if (!box) qd = 1.0;
-    double l = (1.0 + 0.25 * (ta + tb) * PENDULAR_DEG) * qd;
-    double u = d * d * d / (l * l * l * nc->volume);
+    double l = (1.0 + 0.25 * (ta + tb) * PENDULAR_DEG) * qd, l3 = l * l * l * nc->volume;
+    double d3 = d * d * d;
     int is = 0;
-    while (is < 5 && u >= s3[is]) is++;
+    while (is < 5 && d3 >= s3[is] * l3) is++;
     int iv = v >= 1e-4;
     if (core) {
         int it = tm < 30 ? 0 : tm < 60 ? 1 : 2;

@@ -33,13 +33,15 @@
  * THE LIMIT TABLE.  The tabulated stability limit that places a case of the
  * box costs one multilinear interpolation on the young-laplace-table's grid
  * (yl_table.h, with logarithms and general strides); the regions read it
- * instead from pendular_auto_limit_q, ylt_limit_of's q = D_YL / D_Lian
- * sampled on a coarser grid in cheaper coordinates (r, theta_a, theta_b and
- * w = (V* / r^3)^(1/4), AUTO_QR x AUTO_QA x AUTO_QA x AUTO_QW nodes; 0 where
- * ylt_limit_of failed), interpolated multilinearly: a case is in the box
- * where its 16 surrounding nodes all hold a value.  It is generated with the
- * bounds (the same table places the cases they are fitted on), and
- * test_auto checks that it is the one ylt_limit_of gives today.
+ * instead from pendular_auto_limit_q, one value per cell of a coarser grid
+ * in cheaper coordinates (r, theta_a, theta_b and w = (V* / r^3)^(1/4),
+ * AUTO_QR x AUTO_QA x AUTO_QA x AUTO_QW nodes): the least of ylt_limit_of's
+ * q = D_YL / D_Lian at the cell's 16 corners (0 where it failed at one; the
+ * least, so that a case near the limit is placed nearer to it, not
+ * farther).  A case is in the box where its cell holds a value.  The table
+ * is generated with the bounds (the same table places the cases they are
+ * fitted on), and test_auto checks that it is the one ylt_limit_of gives
+ * today.
  */
 #ifndef PENDULAR_AUTO_H
 #define PENDULAR_AUTO_H
@@ -56,11 +58,12 @@
 #define AUTO_MAX_DROPPED 0.02
 
 /* The limit table's grid: r = 0.1 .. 1, theta = 0 .. 80 deg (each sphere),
- * w = (V* / r^3)^(1/4) = 0.01 .. 0.56, uniform, the last index fastest. */
+ * w = (V* / r^3)^(1/4) = 0.01 .. 0.56, uniform nodes; one value per cell,
+ * the last index fastest. */
 #define AUTO_QR 10
 #define AUTO_QA 9
 #define AUTO_QW 12
-#define AUTO_NQ (AUTO_QR * AUTO_QA * AUTO_QA * AUTO_QW)
+#define AUTO_NQ ((AUTO_QR - 1) * (AUTO_QA - 1) * (AUTO_QA - 1) * (AUTO_QW - 1))
 
 /* The models with bounds, in the order of the tables below; auto tries
  * them cheapest first, skipping toroidal-newton (toroidal's equations at a

@@ -259,7 +259,8 @@ int main(int argc, char **argv)
     fprintf(f, "};\n\n/* the toroidal model's largest finite bound in the core domain */\n"
                "const double pendular_auto_default_max_error = %.3g;\n\n",
             tor);
-    fprintf(f, "/* the limit table (auto.h): ylt_limit_of's D_YL / D_Lian on the grid */\n"
+    fprintf(f, "/* the limit table (auto.h): the least of ylt_limit_of's D_YL / D_Lian at each "
+               "cell's corners */\n"
                "const float pendular_auto_limit_q[AUTO_NQ] = {");
     for (int k = 0; k < AUTO_NQ; k++) {
         if (k % 12 == 0) fprintf(f, "\n    ");
