@@ -303,6 +303,38 @@ static int yl_detour(yl_ctx *c, yl_shot *s)
     return rc == 0 ? 0 : -1;
 }
 
+/* yl_walk_loose: where the walk in d from the stable bridge *s at contact
+ * failed at c's tolerance (its chart points stop converging, e.g. where
+ * the placement of b turns tangential at theta_b near 180 deg), the same
+ * walk at tolerances 100 and 10^4 times looser (at most 1e-4): if it finds
+ * the stability limit below c->dt (by more than 1e-3 of it) the bridge is
+ * beyond it (PENDULAR_ENOBRIDGE); if it reaches c->dt, that bridge is
+ * polished by 3-D Newton at c's tolerance and kept if it converges and is
+ * stable (0, with *s and z).  Otherwise -1.  c's tolerance is restored. */
+static int yl_walk_loose(yl_ctx *c, yl_shot *s, double *z)
+{
+    double tol = c->tol, rk = c->rk, dmax = 0;
+    yl_shot s0 = *s;
+    int rc = -1;
+    for (double f = 100; f <= 1e4 && rc == -1 && tol * f / 100 < 1e-4; f *= 100) {
+        c->tol = fmin(tol * f, 1e-4);
+        c->rk = fmax(1e-2 * c->tol, 2e-15);
+        c->max_shots = c->shots + YL_MAX_SHOTS;
+        *s = s0;
+        rc = yl_walk(c, s, &dmax);
+        if (rc == PENDULAR_ENOBRIDGE && !(dmax < (1 - 1e-3) * c->dt)) rc = -1;
+    }
+    c->tol = tol;
+    c->rk = rk;
+    if (rc != 0) return rc;
+    double w[3] = {s->psi, s->P, s->s};
+    yl_shot t;
+    if (yl_newton3(c, w, &t) != 0 || !yl_stable(&t)) return -1;
+    for (int i = 0; i < 3; i++) z[i] = w[i];
+    *s = t;
+    return 0;
+}
+
 /* yl_find: the stable bridge of c's target.  Tries 2-D Newton with the
  * event shot from the warm state (a tangent predictor along d), then from
  * the cold guess; then 3-D Newton from the cold guess and from the toroidal
@@ -357,7 +389,12 @@ static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *
         if (rc == PENDULAR_ENOBRIDGE) return rc;
         if (rc != 0) return -1;
         if (dt == 0) return 0;
+        yl_shot s0 = *s;
         rc = yl_walk(c, s, &dmax);
+        if (rc == -1) {
+            *s = s0;
+            return yl_walk_loose(c, s, z);
+        }
         if (rc != 0) return rc;
     }
     z[0] = s->psi;

@@ -629,8 +629,7 @@ static int rk4_reintegrate(double r, double ta, double tb, double psi, double P,
 /* Every case of a fixed grid over the pendular domain — r = 1, 0.1, 0.001;
  * both angles in {0, 90, 170} deg; V* / r^3 = 1e-6, 1e-2, 10, 1000 (V* <= 1);
  * at contact and at 0.3 of Lian's distance — is answered by a bridge or by
- * "no bridge" with its geometric reason, never "not converged" (but for
- * one known gap, named below):
+ * "no bridge" with its geometric reason, never "not converged":
  *   - a bridge is re-integrated independently (rk4_reintegrate) from its
  *     psi and P: it must meet b at the requested separation (to 1e-6 of
  *     min(sin psi, r)), hold the requested volume and chi (1e-6), the first
@@ -647,7 +646,7 @@ static void test_domain_grid(void **state)
     (void)state;
     static const double rs[] = {1, 0.1, 0.001}, th[] = {0, 90, 170};
     static const double vs[] = {1e-6, 1e-2, 10, 1000}, dl[] = {0, 0.3};
-    int n_ok = 0, n_engulf = 0, n_vmax = 0, n_sep = 0, n_gap = 0;
+    int n_ok = 0, n_engulf = 0, n_vmax = 0, n_sep = 0;
     pendular_options po = pendular_options_default();
     po.max_iterations = 100;
     for (size_t i = 0; i < 3; i++)
@@ -690,14 +689,6 @@ static void test_domain_grid(void **state)
             }
             continue;
         }
-        /* the one known gap: a hydrophobic sphere r = 0.001 (170 deg) on a
-           wetting film over a's cap (0 deg, psi ~ 47 deg at contact) whose
-           fixed-volume family stops converging near d = 5.67e-5 */
-        if (st == PENDULAR_EMAXITER && r == 0.001 && th[a] == 0 && th[b] == 170 && q == 1 &&
-            vs[k] == 1000) {
-            n_gap++;
-            continue;
-        }
         if (st != PENDULAR_ENOBRIDGE || !e.field)
             fail_msg("%s: status %d (%s)", what, st, e.message);
         if (strcmp(e.field, "separation") == 0) {
@@ -731,8 +722,7 @@ static void test_domain_grid(void **state)
         n_vmax++;
     }
     printf("young-laplace domain grid: %d solved, %d engulfing, %d beyond the largest stable "
-           "volume, %d beyond the stability limit, %d not converged (the known gap)\n", n_ok,
-           n_engulf, n_vmax, n_sep, n_gap);
+           "volume, %d beyond the stability limit\n", n_ok, n_engulf, n_vmax, n_sep);
 }
 
 int main(void)
