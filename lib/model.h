@@ -57,6 +57,14 @@ extern const pendular_model_type pendular_model_auto;            /* auto.c */
  * (1 + theta_mean/2) V*^(1/3) of nc (theta_mean the mean angle in radians). */
 double pendular_lian_distance(const pendular_ncase *nc);
 
+/* pendular_derjaguin_case: what the Derjaguin closed forms (willett.c, where
+ * it lives, and rabinovich.c) take of nc: *R = the Derjaguin radius
+ * 2r/(1+r) (R_max = 1) and *theta = the mean contact angle, radians.  A
+ * contact angle >= 90 degrees (these forms are for wetting bridges) fails
+ * PENDULAR_ENOTSUP naming that angle; the message names the form (name). */
+pendular_status pendular_derjaguin_case(const pendular_ncase *nc, const char *name, double *R,
+                                        double *theta, pendular_error *err);
+
 /* pendular_fail: fill *err (which may be NULL) with status, field and a
  * printf-style message; returns status, so a model can
  * `return pendular_fail(err, PENDULAR_EMAXITER, NULL, "...")`. */

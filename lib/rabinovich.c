@@ -40,14 +40,9 @@ static pendular_status rabinovich_solve(const pendular_ncase *nc, const pendular
     (void)o;
     (void)tol;
     (void)warm;
-    if (nc->contact_angle_a >= 90.0 || nc->contact_angle_b >= 90.0)
-        return pendular_fail(err, PENDULAR_ENOTSUP,
-                             nc->contact_angle_a >= 90.0 ? "contact_angle_a" : "contact_angle_b",
-                             "The Rabinovich closed form is derived for wetting bridges (contact "
-                             "angles below 90 degrees); use model \"toroidal\".");
-    double r = nc->radius_ratio, V = nc->volume, H = nc->separation;
-    double R = 2.0 * r / (1.0 + r);
-    double th = 0.5 * (nc->contact_angle_a + nc->contact_angle_b) * PENDULAR_DEG;
+    double R, th, V = nc->volume, H = nc->separation;
+    pendular_status st = pendular_derjaguin_case(nc, "Rabinovich", &R, &th, err);
+    if (st != PENDULAR_OK) return st;
     double k = 2.0 * V / (M_PI * R);
     double ratio = M_PI * R * (H * H + sqrt(H * H * H * H + k * H * H)) / (2.0 * V);
     double alpha = sqrt(2.0 * V / (M_PI * R * R * (H + sqrt(H * H + k))));

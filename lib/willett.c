@@ -23,6 +23,21 @@
 
 #include "model.h"
 
+/* pendular_derjaguin_case: see model.h. */
+pendular_status pendular_derjaguin_case(const pendular_ncase *nc, const char *name, double *R,
+                                        double *theta, pendular_error *err)
+{
+    if (nc->contact_angle_a >= 90.0 || nc->contact_angle_b >= 90.0)
+        return pendular_fail(err, PENDULAR_ENOTSUP,
+                             nc->contact_angle_a >= 90.0 ? "contact_angle_a" : "contact_angle_b",
+                             "The %s closed form is made for wetting bridges (contact angles "
+                             "below 90 degrees); use model \"toroidal\".",
+                             name);
+    *R = 2.0 * nc->radius_ratio / (1.0 + nc->radius_ratio);
+    *theta = 0.5 * (nc->contact_angle_a + nc->contact_angle_b) * PENDULAR_DEG;
+    return PENDULAR_OK;
+}
+
 /* willett_solve: the closed form above (see model.h for the contract).
  * Never fails for a case the driver lets through. */
 static pendular_status willett_solve(const pendular_ncase *nc, const pendular_options *o,
@@ -32,14 +47,9 @@ static pendular_status willett_solve(const pendular_ncase *nc, const pendular_op
     (void)o;
     (void)tol;
     (void)warm;
-    if (nc->contact_angle_a >= 90.0 || nc->contact_angle_b >= 90.0)
-        return pendular_fail(err, PENDULAR_ENOTSUP,
-                             nc->contact_angle_a >= 90.0 ? "contact_angle_a" : "contact_angle_b",
-                             "The Willett closed form is fitted to wetting bridges (contact "
-                             "angles below 90 degrees); use model \"toroidal\".");
-    double r = nc->radius_ratio;
-    double R = 2.0 * r / (1.0 + r);
-    double th = 0.5 * (nc->contact_angle_a + nc->contact_angle_b) * PENDULAR_DEG;
+    double R, th;
+    pendular_status st = pendular_derjaguin_case(nc, "Willett", &R, &th, err);
+    if (st != PENDULAR_OK) return st;
     double S = 0.5 * nc->separation * sqrt(R / nc->volume);
     double F = 2.0 * R * cos(th) / (1.0 + 2.1 * S + 10.0 * S * S);
     if (!isfinite(F))

@@ -100,6 +100,21 @@ void pd_reply_lib_error(pd_reply *out, const pendular_error *err, const char *fi
     pd_reply_error(out, pd_status_http(err->status), pendular_error_code(err), field, "%s", msg);
 }
 
+/* pd_reply_built: see errors.h. */
+void pd_reply_built(pd_reply *out, const char *content_type, pendular_sbuf *b)
+{
+    if (b->failed) {
+        free(b->buf);
+        b->buf = NULL;
+        pd_reply_error(out, 500, PD_E_INTERNAL, NULL, "could not write the reply");
+        return;
+    }
+    out->status = 200;
+    out->content_type = content_type;
+    out->body = b->buf;
+    out->body_len = b->len;
+}
+
 /* pd_reply_text: see errors.h. */
 void pd_reply_text(pd_reply *out, unsigned http, const char *content_type, const char *text,
                    size_t len)

@@ -11,6 +11,7 @@
 #include <jansson.h>
 
 #include "pendulard.h"
+#include "text.h"
 
 /* Server-side error codes that are not library statuses. */
 #define PD_E_INVALID_JSON "invalid_json"
@@ -48,6 +49,11 @@ void pd_reply_lib_error(pd_reply *out, const pendular_error *err, const char *fi
  * double round-trips) into *out with the given status, and decref obj.
  * A NULL obj (a failed build) gives a 500. */
 void pd_reply_json(pd_reply *out, unsigned http, json_t *obj);
+
+/* pd_reply_built: a 200 reply of content_type whose body is the text built
+ * in *b (the reply takes b->buf); if building it failed (b->failed), a 500
+ * internal_error instead and b->buf is freed. */
+void pd_reply_built(pd_reply *out, const char *content_type, pendular_sbuf *b);
 
 /* pd_reply_text: a reply with a copy of text as body. */
 void pd_reply_text(pd_reply *out, unsigned http, const char *content_type, const char *text,

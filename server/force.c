@@ -26,15 +26,9 @@ void pd_handle_force(const pd_context *ctx, const pd_request *req, pd_reply *out
     if (csv) {
         pendular_write_result_csv_header(&b);
         pendular_write_result_csv(&b, &res);
+    } else if (pendular_write_result_json(&b, &res, cached) != 0) {
+        b.failed = 1;
     }
-    if (csv ? b.failed : pendular_write_result_json(&b, &res, cached) != 0) {
-        free(b.buf);
-        pd_reply_error(out, 500, PD_E_INTERNAL, NULL, "could not write the reply");
-        return;
-    }
-    out->status = 200;
-    out->content_type = csv ? "text/csv; charset=utf-8" : "application/json";
-    out->body = b.buf;
-    out->body_len = b.len;
-    if (ctx->cache) out->cache = cached;
+    pd_reply_built(out, csv ? "text/csv; charset=utf-8" : "application/json", &b);
+    if (ctx->cache && !b.failed) out->cache = cached;
 }

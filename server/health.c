@@ -11,7 +11,6 @@
 
 #include "cache.h"
 #include "errors.h"
-#include "text.h"
 
 /* pd_handle_health: GET /health. */
 void pd_handle_health(const pd_context *ctx, const pd_request *req, pd_reply *out)
@@ -38,13 +37,5 @@ void pd_handle_health(const pd_context *ctx, const pd_request *req, pd_reply *ou
         pendular_sb_json(&b, pendular_model_name(i));
     }
     PENDULAR_SB_LIT(&b, "]}");
-    if (b.failed) {
-        free(b.buf);
-        pd_reply_error(out, 500, PD_E_INTERNAL, NULL, "out of memory");
-        return;
-    }
-    out->status = 200;
-    out->content_type = "application/json";
-    out->body = b.buf;
-    out->body_len = b.len;
+    pd_reply_built(out, "application/json", &b);
 }

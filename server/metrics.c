@@ -132,13 +132,5 @@ void pd_handle_metrics(const pd_context *ctx, const pd_request *req, pd_reply *o
     pd_strbuf_printf(&b, "pendulard_solve_seconds_sum %.9f\npendulard_solve_seconds_count %llu\n",
         (double)atomic_load(&m->solve_ns_sum) * 1e-9,
         (unsigned long long)atomic_load(&m->solve_count));
-    if (b.failed) {
-        free(b.buf);
-        pd_reply_error(out, 500, PD_E_INTERNAL, NULL, "out of memory");
-        return;
-    }
-    out->status = 200;
-    out->content_type = "text/plain; version=0.0.4";
-    out->body = b.buf;
-    out->body_len = b.len;
+    pd_reply_built(out, "text/plain; version=0.0.4", &b);
 }

@@ -136,12 +136,15 @@ static inline size_t srv_header_cb(char *p, size_t sz, size_t n, void *ud)
     return k;
 }
 
-/* srv_request_on: one request on an existing easy handle (reused, so
+/* srv_request_with: one request on an existing easy handle (reused, so
  * connections are kept alive).  body NULL: no body; ctype NULL: JSON; accept
- * may be NULL.  Returns 0, or a CURLcode on a transport error. */
-static inline int srv_request_on(CURL *c, const srv_t *s, const char *method,
-                                 const char *path, const char *body, size_t blen,
-                                 const char *ctype, const char *accept, http_resp *r)
+ * may be NULL; hdrs: extra header lines (NULL-ended) or NULL; enc not NULL:
+ * an Accept-Encoding that libcurl also decodes ("" = every coding it knows).
+ * Returns 0, or a CURLcode on a transport error. */
+static inline int srv_request_with(CURL *c, const srv_t *s, const char *method,
+                                   const char *path, const char *body, size_t blen,
+                                   const char *ctype, const char *accept,
+                                   const char *const *hdrs, const char *enc, http_resp *r)
 {
     char url[256], ct[128], ac[128];
     struct curl_slist *h = NULL;
@@ -168,12 +171,22 @@ static inline int srv_request_on(CURL *c, const srv_t *s, const char *method,
         snprintf(ac, sizeof ac, "Accept: %s", accept);
         h = curl_slist_append(h, ac);
     }
+    if (enc) curl_easy_setopt(c, CURLOPT_ACCEPT_ENCODING, enc);
+    for (int i = 0; hdrs && hdrs[i]; i++) h = curl_slist_append(h, hdrs[i]);
     if (h) curl_easy_setopt(c, CURLOPT_HTTPHEADER, h);
     CURLcode rc = curl_easy_perform(c);
     curl_easy_getinfo(c, CURLINFO_RESPONSE_CODE, &r->status);
     curl_slist_free_all(h);
     if (!r->body) r->body = calloc(1, 1);
     return (int)rc;
+}
+
+/* srv_request_on: srv_request_with without extra headers or encoding. */
+static inline int srv_request_on(CURL *c, const srv_t *s, const char *method,
+                                 const char *path, const char *body, size_t blen,
+                                 const char *ctype, const char *accept, http_resp *r)
+{
+    return srv_request_with(c, s, method, path, body, blen, ctype, accept, NULL, NULL, r);
 }
 
 /* srv_request: the same on a fresh handle. */

@@ -46,37 +46,17 @@ static int teardown(void **state)
     return teardown_failed ? -1 : 0;
 }
 
-/* req: one request with extra header lines (NULL-ended) and, if enc is not
- * NULL, an Accept-Encoding that libcurl also decodes ("" = none asked). */
+/* req: one request on a fresh handle with extra header lines (NULL-ended)
+ * and, if enc is not NULL, an Accept-Encoding that libcurl also decodes
+ * ("" = none asked); a transport error fails the test. */
 static void req(const srv_t *s, const char *method, const char *path, const char *body,
                 const char *const *hdrs, const char *enc, http_resp *r)
 {
-    char url[256];
-    struct curl_slist *h = NULL;
     CURL *c = curl_easy_init();
-    memset(r, 0, sizeof *r);
-    snprintf(url, sizeof url, "%s%s", s->base, path);
-    curl_easy_setopt(c, CURLOPT_URL, url);
-    curl_easy_setopt(c, CURLOPT_CUSTOMREQUEST, method);
-    curl_easy_setopt(c, CURLOPT_TIMEOUT, 20L);
-    curl_easy_setopt(c, CURLOPT_NOSIGNAL, 1L);
-    curl_easy_setopt(c, CURLOPT_WRITEFUNCTION, srv_write_cb);
-    curl_easy_setopt(c, CURLOPT_WRITEDATA, r);
-    curl_easy_setopt(c, CURLOPT_HEADERFUNCTION, srv_header_cb);
-    curl_easy_setopt(c, CURLOPT_HEADERDATA, r);
-    if (enc) curl_easy_setopt(c, CURLOPT_ACCEPT_ENCODING, enc);
-    if (body) {
-        h = curl_slist_append(h, "Content-Type: application/json");
-        curl_easy_setopt(c, CURLOPT_POSTFIELDS, body);
-    }
-    for (int i = 0; hdrs && hdrs[i]; i++) h = curl_slist_append(h, hdrs[i]);
-    curl_easy_setopt(c, CURLOPT_HTTPHEADER, h);
-    CURLcode rc = curl_easy_perform(c);
-    if (rc) fail_msg("%s %s: curl error %d", method, path, (int)rc);
-    curl_easy_getinfo(c, CURLINFO_RESPONSE_CODE, &r->status);
-    curl_slist_free_all(h);
+    int rc = srv_request_with(c, s, method, path, body, body ? strlen(body) : 0, NULL, NULL,
+                              hdrs, enc, r);
     curl_easy_cleanup(c);
-    if (!r->body) r->body = calloc(1, 1);
+    if (rc) fail_msg("%s %s: curl error %d", method, path, rc);
 }
 
 /* header: the value of header name in r (case-insensitive name), copied to
