@@ -119,11 +119,13 @@ typedef struct {
 int torus_bridge_at(const torus_setup *s, double psi, int want_dv, torus_bridge *b);
 
 /* torus_bridge_solve: the bridge of volume V for setup s: safeguarded
- * Newton (lib/roots.h) on ln V*(psi) = ln V, the bracket psi in (0, pi)
- * whose ends' signs are known (pinch / engulfing),
- * from psi_guess (> 0), or 0 for the thin-gap estimate.  tol is the
- * relative tolerance on psi, maxit the cap on evaluations.  Returns
- * PENDULAR_OK with *b and *evals, PENDULAR_ENOBRIDGE naming the volume when
+ * Newton / inverse Hermite steps in ln psi on ln V*(psi) = ln V (the
+ * safeguards of lib/roots.h's pendular_root_newton, written out in torus.c),
+ * the bracket psi in (0, pi) whose ends' signs are known (pinch /
+ * engulfing), from psi_guess (> 0), or 0 for the thin-gap estimate.  tol is
+ * the relative tolerance on psi, maxit the cap on evaluations (*evals counts
+ * them all, the last usually without the derivative; b->dvolume is then 0).
+ * Returns PENDULAR_OK with *b and *evals, PENDULAR_ENOBRIDGE naming the volume when
  * the bracket closes on an end of the family (V below the pinched bridge,
  * or above the engulfing one), PENDULAR_EMAXITER at the cap. */
 pendular_status torus_bridge_solve(const torus_setup *s, double V, double tol, int maxit,
