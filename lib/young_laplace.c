@@ -241,8 +241,8 @@ static int yl_turn(yl_ctx *c, double *z, yl_shot *s)
     double t = 0, h = 0.125, tp = 0, zp[3] = {0};
     int have_prev = 0, pred = 1; /* pred: the start that worked last */
     while (rc == 0 && t < 1) {
-        double tn = fmin(1.0, t + h), zn[3];
-        yl_shot u;
+        double tn = fmin(1.0, t + h), zn[3] = {0};
+        yl_shot u = {0}; /* set by yl_newton3 whenever ok; the zeros quiet cppcheck */
         c->ta = a0 + tn * (ta - a0);
         c->tb = b0 + tn * (tb - b0);
         /* a step that needs many iterations is better halved */

@@ -5,7 +5,7 @@
 # Debian's chromium, and @redocly/cli), from the npm registry, as pinned in
 # tests/node/package-lock.json.
 PKGS="zlib1g-dev libmicrohttpd-dev libjansson-dev libsqlite3-dev libcmocka-dev libcurl4-openssl-dev curl clang libclang-rt-14-dev valgrind wrk
-      pkg-config help2man nginx chromium nodejs python3"
+      pkg-config help2man nginx chromium nodejs python3 cppcheck"
 node_tools() {
     [ -d "$(dirname "$0")/node/node_modules/playwright-core" ] &&
         [ -d "$(dirname "$0")/node/node_modules/@redocly/cli" ] && return 0
