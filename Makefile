@@ -134,7 +134,7 @@ run: deps
 	./$(B)/pendulard $(ARGS)
 
 bench: deps
-	@$(MAKE) --no-print-directory $(BENCH_BIN) cli
+	@$(MAKE) --no-print-directory $(BENCH_BIN) cli server
 	@sh tests/bench/run_bench.sh $(B)
 
 bench-http: deps

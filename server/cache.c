@@ -739,8 +739,24 @@ static int wait_done(pd_cache *c, size_t target, int timeout_ms)
     return c->head >= target ? 0 : -1;
 }
 
-/* pd_cache_put: see cache.h. */
-void pd_cache_put(pd_cache *c, const char *key, const void *blob, size_t len)
+/* wait_room: wait (at most timeout_ms) until the queue has room.  Caller
+ * holds qmu. */
+static void wait_room(pd_cache *c, int timeout_ms)
+{
+    struct timespec deadline;
+    clock_gettime(CLOCK_REALTIME, &deadline);
+    deadline.tv_sec += timeout_ms / 1000;
+    deadline.tv_nsec += (long)(timeout_ms % 1000) * 1000000L;
+    if (deadline.tv_nsec >= 1000000000L) {
+        deadline.tv_sec++;
+        deadline.tv_nsec -= 1000000000L;
+    }
+    while (c->tail - c->head >= QUEUE_CAP && !c->stop)
+        if (pthread_cond_timedwait(&c->donecv, &c->qmu, &deadline) != 0) break;
+}
+
+/* put: pd_cache_put, or with room set pd_cache_put_wait. */
+static void put(pd_cache *c, const char *key, const void *blob, size_t len, int room)
 {
     entry e;
     if (atomic_load(&c->detached) || make_entry(&e, key, blob, len) != 0) {
@@ -755,9 +771,22 @@ void pd_cache_put(pd_cache *c, const char *key, const void *blob, size_t len)
         return;
     }
     pthread_mutex_lock(&c->qmu);
+    if (room) wait_room(c, DURABLE_WAIT_MS);
     size_t pos = enqueue(c, &e);
     if (pos && c->cfg.durable) wait_done(c, pos, DURABLE_WAIT_MS);
     pthread_mutex_unlock(&c->qmu);
+}
+
+/* pd_cache_put: see cache.h. */
+void pd_cache_put(pd_cache *c, const char *key, const void *blob, size_t len)
+{
+    put(c, key, blob, len, 0);
+}
+
+/* pd_cache_put_wait: see cache.h. */
+void pd_cache_put_wait(pd_cache *c, const char *key, const void *blob, size_t len)
+{
+    put(c, key, blob, len, 1);
 }
 
 /* pd_cache_flush: see cache.h. */

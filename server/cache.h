@@ -85,6 +85,12 @@ void pd_cache_reject(pd_cache *c, const char *key);
  * commit).  Thread-safe. */
 void pd_cache_put(pd_cache *c, const char *key, const void *blob, size_t len);
 
+/* pd_cache_put_wait: pd_cache_put, but when the queue is full it waits (at
+ * most 10 s) for the writer to make room instead of dropping the put: for a
+ * scene, whose tens of thousands of misses come faster than commits and
+ * must all be stored for its repeat to hit.  Thread-safe. */
+void pd_cache_put_wait(pd_cache *c, const char *key, const void *blob, size_t len);
+
 /* pd_cache_flush: wait (at most timeout_ms) until everything queued so far
  * is committed.  Returns 0 if it was, -1 on timeout. */
 int pd_cache_flush(pd_cache *c, int timeout_ms);

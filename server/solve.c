@@ -19,6 +19,7 @@ typedef struct {
     pendular_status (*solve)(void *out, void *arg, pendular_error *e);
     int (*cacheable)(pendular_status st, const pendular_error *e); /* store this outcome? */
     void *arg;
+    int wait_room; /* 1: pd_cache_put_wait (a scene's bridge), else pd_cache_put */
 } cached_op;
 
 /* run_cached: the value of key (NULL: no cache) from the cache, else from
@@ -49,7 +50,8 @@ static pendular_status run_cached(const pd_context *ctx, const char *key, const 
         unsigned char *blob = op->blob_size <= sizeof small ? small : malloc(op->blob_size);
         if (blob) {
             op->encode(out, blob, op->arg);
-            pd_cache_put(ctx->cache, key, blob, op->blob_size);
+            (op->wait_room ? pd_cache_put_wait : pd_cache_put)(ctx->cache, key, blob,
+                                                               op->blob_size);
             if (blob != small) free(blob);
         }
     }
@@ -92,24 +94,33 @@ static int force_cacheable(pendular_status st, const pendular_error *e)
     return st == PENDULAR_OK;
 }
 
-/* pd_solve_nforce_status: see solve.h. */
-pendular_status pd_solve_nforce_status(const pd_context *ctx, const pendular_input *in,
-                                       const pendular_ncase *nc, pendular_nresult *nr,
-                                       int *cached, pendular_error *e)
+/* nforce_status: pd_solve_nforce_status; wait_room as in cached_op. */
+static pendular_status nforce_status(const pd_context *ctx, const pendular_input *in,
+                                     const pendular_ncase *nc, pendular_nresult *nr, int *cached,
+                                     pendular_error *e, int wait_room)
 {
     char buf[PENDULAR_KEY_MAX];
     memset(e, 0, sizeof *e);
     force_arg a = {nc, &in->o};
     const cached_op op = {PENDULAR_NRESULT_BLOB, force_decode, force_encode, force_solve,
-                          force_cacheable, &a};
+                          force_cacheable, &a, wait_room};
     pendular_status st = run_cached(ctx, key_of(ctx, buf, in, nc, 0.0, -1.0), &op, nr, cached, e);
     if (st != PENDULAR_OK && e->status == PENDULAR_OK) e->status = st;
     return st;
 }
 
-/* pd_solve_force_status: see solve.h. */
-pendular_status pd_solve_force_status(const pd_context *ctx, const pendular_input *in,
-                                      pendular_result *res, int *cached, pendular_error *e)
+/* pd_solve_nforce_status: see solve.h. */
+pendular_status pd_solve_nforce_status(const pd_context *ctx, const pendular_input *in,
+                                       const pendular_ncase *nc, pendular_nresult *nr,
+                                       int *cached, pendular_error *e)
+{
+    return nforce_status(ctx, in, nc, nr, cached, e, 0);
+}
+
+/* force_status: pd_solve_force_status; wait_room as in cached_op. */
+static pendular_status force_status(const pd_context *ctx, const pendular_input *in,
+                                    pendular_result *res, int *cached, pendular_error *e,
+                                    int wait_room)
 {
     pendular_ncase nc;
     pendular_nresult nr;
@@ -118,7 +129,7 @@ pendular_status pd_solve_force_status(const pd_context *ctx, const pendular_inpu
     memset(e, 0, sizeof *e);
     *cached = 0;
     pendular_status st = pendular_canonical(in, &nc, &d_min, &d_max, &swapped, e);
-    if (st == PENDULAR_OK) st = pd_solve_nforce_status(ctx, in, &nc, &nr, cached, e);
+    if (st == PENDULAR_OK) st = nforce_status(ctx, in, &nc, &nr, cached, e, wait_room);
     if (st != PENDULAR_OK) {
         memset(res, 0, sizeof *res);
         res->status = st;
@@ -132,12 +143,19 @@ pendular_status pd_solve_force_status(const pd_context *ctx, const pendular_inpu
     return res->status;
 }
 
+/* pd_solve_force_status: see solve.h. */
+pendular_status pd_solve_force_status(const pd_context *ctx, const pendular_input *in,
+                                      pendular_result *res, int *cached, pendular_error *e)
+{
+    return force_status(ctx, in, res, cached, e, 1);
+}
+
 /* pd_solve_force: see solve.h. */
 int pd_solve_force(const pd_context *ctx, const pendular_input *in, pendular_result *res,
                    int *cached, pd_reply *err)
 {
     pendular_error e;
-    if (pd_solve_force_status(ctx, in, res, cached, &e) == PENDULAR_OK) return 0;
+    if (force_status(ctx, in, res, cached, &e, 0) == PENDULAR_OK) return 0;
     pd_reply_lib_error(err, &e, NULL);
     return -1;
 }
@@ -201,7 +219,7 @@ int pd_solve_curve(const pd_context *ctx, const pendular_input *in, pendular_poi
         return -1;
     }
     const cached_op op = {pendular_curve_blob_size(n), curve_decode, curve_encode, curve_solve,
-                          curve_cacheable, &a};
+                          curve_cacheable, &a, 0};
     pendular_status st =
         run_cached(ctx, key_of(ctx, buf, in, &nc, a.d_min, a.d_max), &op, NULL, cached, &e);
     if (!pendular_curve_answered(st, &e)) {

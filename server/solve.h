@@ -28,7 +28,9 @@ int pd_solve_force(const pd_context *ctx, const pendular_input *in, pendular_res
 /* pd_solve_force_status: pd_solve_force with the library's error in *e
  * (for a caller that reports errors itself, such as a scene's bridges)
  * instead of a reply; returns the status.  On failure *res is zero apart
- * from its status and error. */
+ * from its status and error.  Its store waits for room in the cache's
+ * queue (pd_cache_put_wait) rather than dropping: a scene's bridges all get
+ * stored, so its repeat is served from the cache. */
 pendular_status pd_solve_force_status(const pd_context *ctx, const pendular_input *in,
                                       pendular_result *res, int *cached, pendular_error *e);
 

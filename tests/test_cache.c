@@ -5,7 +5,7 @@
  * mode included; a file with one damaged page left alone and reported; a
  * file deleted while open detected; an undecodable value deleted and
  * counted as an error, never a hit; a durable put committed when it
- * returns.  Every file is under /tmp, named by the pid.
+ * returns; a burst of waiting puts larger than the queue all stored.  Every file is under /tmp, named by the pid.
  */
 #include "testutil.h"
 
@@ -190,7 +190,7 @@ static void fill(const char *path, int n)
     for (int i = 0; i < n; i++) {
         snprintf(k, sizeof k, "key-%d", i);
         snprintf(v, sizeof v, "value of %d, long enough to fill pages quickly ............", i);
-        pd_cache_put(c, k, v, strlen(v));
+        pd_cache_put_wait(c, k, v, strlen(v));
     }
     assert_int_equal(pd_cache_flush(c, 10000), 0);
     pd_cache_close(c);
@@ -311,13 +311,49 @@ static void test_durable(void **state)
     remove_sqlite(p);
 }
 
+/* test_put_wait: more puts than the queue holds (16384) in one burst, as a
+ * scene's misses come: pd_cache_put_wait waits for room, so every one is
+ * stored (none dropped) and found again with its value. */
+static void test_put_wait(void **state)
+{
+    (void)state;
+    char p[160], k[32], v[32];
+    tmp_path(p, sizeof p, "putwait");
+    pd_cache *c = pd_cache_open(p, 1);
+    assert_non_null(c);
+    enum { N = 20000 };
+    for (int i = 0; i < N; i++) {
+        snprintf(k, sizeof k, "w-%d", i);
+        snprintf(v, sizeof v, "v%d", 7 * i);
+        pd_cache_put_wait(c, k, v, strlen(v));
+    }
+    assert_int_equal(pd_cache_flush(c, 30000), 0);
+    pd_cache_stats s;
+    pd_cache_get_stats(c, &s);
+    assert_int_equal(s.dropped, 0);
+    assert_int_equal(s.stored, N);
+    for (int i = 0; i < N; i += 97) {
+        void *b;
+        size_t n;
+        snprintf(k, sizeof k, "w-%d", i);
+        snprintf(v, sizeof v, "v%d", 7 * i);
+        assert_int_equal(pd_cache_get(c, k, &b, &n), 1);
+        assert_int_equal(n, strlen(v));
+        assert_memory_equal(b, v, n);
+        free(b);
+    }
+    pd_cache_close(c);
+    assert_int_equal(sql_int(p, "SELECT count(*) FROM results"), N);
+    remove_sqlite(p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_index),   cmocka_unit_test(test_hot),
         cmocka_unit_test(test_foreign), cmocka_unit_test(test_damaged),
         cmocka_unit_test(test_deleted), cmocka_unit_test(test_reject),
-        cmocka_unit_test(test_durable),
+        cmocka_unit_test(test_durable), cmocka_unit_test(test_put_wait),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,7 +1,8 @@
 /*
  * test_scene_http.c — POST /scene on a running pendulard: a bridge's force
  * equals POST /force for the same pair, bit for bit (one solve path); the
- * net forces sum to zero; a repeated scene is served from the cache; CSV
+ * net forces sum to zero; a repeated scene is served from the cache (all of
+ * a 10^3-sphere scene's ~2700 bridges, bit for bit); CSV
  * with Accept: text/csv; under model auto each bridge names /force's choice
  * of model and its error_bound (JSON and CSV); bad scenes name the element at fault (400); the
  * particle limit (400) and the body limit of its own (413); the viscous
@@ -292,6 +293,74 @@ static void test_scene_viscous(void **state)
     json_decref(r);
 }
 
+/* lattice_scene: 10^3 spheres on a jittered cubic lattice (fixed seed), so
+ * that each neighbour pair along an axis is a bridge with its own gap and
+ * radii (distinct cache keys), the diagonal ones beyond rupture.  malloc'd. */
+static char *lattice_scene(void)
+{
+    size_t cap = 200000, n = 0;
+    char *s = malloc(cap);
+    assert_non_null(s);
+    uint64_t seed = 12345;
+    n += (size_t)snprintf(s + n, cap - n,
+                          "{\"surface_tension\":0.072,\"contact_angle\":15,"
+                          "\"volume_per_bridge\":2e-12,\"particles\":[");
+    for (int i = 0; i < 1000; i++) {
+        double u[4];
+        for (int q = 0; q < 4; q++) {
+            seed = seed * 6364136223846793005u + 1442695040888963407u;
+            u[q] = (double)(seed >> 11) * (1.0 / 9007199254740992.0);
+        }
+        n += (size_t)snprintf(s + n, cap - n,
+                              "%s{\"id\":%d,\"position\":[%.9g,%.9g,%.9g],\"radius\":%.9g}",
+                              i ? "," : "", i, 2.06e-3 * (i % 10) + 5e-6 * u[0],
+                              2.06e-3 * (i / 10 % 10) + 5e-6 * u[1],
+                              2.06e-3 * (i / 100) + 5e-6 * u[2], 1e-3 + 1e-5 * u[3]);
+        assert_true(n < cap);
+    }
+    n += (size_t)snprintf(s + n, cap - n, "]}");
+    assert_true(n < cap);
+    return s;
+}
+
+/* test_scene_repeat_all_hits: a scene of 10^3 spheres (~2700 bridges) on a
+ * daemon of its own (default limits, a fresh cache): the first request has
+ * no hit, its repeat is served wholly from the cache (cache_hits equals
+ * bridges_solved) with every bridge's force bit for bit the first's. */
+static void test_scene_repeat_all_hits(void **state)
+{
+    (void)state;
+    char file[128];
+    snprintf(file, sizeof file, "/tmp/pendular-scene-repeat-%d.sqlite", (int)getpid());
+    remove_sqlite(file);
+    const char *args[] = {"--cache", file, "--quiet", NULL};
+    srv_t big;
+    assert_int_equal(srv_start(&big, args), 0);
+    char *body = lattice_scene();
+    long st;
+    json_t *r1 = srv_post_json(&big, "/scene", body, &st);
+    assert_int_equal(st, 200);
+    json_t *r2 = srv_post_json(&big, "/scene", body, &st);
+    assert_int_equal(st, 200);
+    json_t *c1 = json_object_get(r1, "counts"), *c2 = json_object_get(r2, "counts");
+    long long solved = json_integer_value(json_object_get(c1, "bridges_solved"));
+    assert_true(solved > 2000);
+    assert_int_equal(json_integer_value(json_object_get(c1, "cache_hits")), 0);
+    assert_int_equal(json_integer_value(json_object_get(c2, "bridges_solved")), solved);
+    assert_int_equal(json_integer_value(json_object_get(c2, "cache_hits")), solved);
+    json_t *b1 = json_object_get(r1, "bridges"), *b2 = json_object_get(r2, "bridges");
+    assert_int_equal(json_array_size(b1), json_array_size(b2));
+    for (size_t k = 0; k < json_array_size(b1); k++)
+        for (size_t q = 0; q < 3; q++)
+            assert_true(bits_equal(number_in(json_object_get(json_array_get(b1, k), "force"), q),
+                                   number_in(json_object_get(json_array_get(b2, k), "force"), q)));
+    json_decref(r1);
+    json_decref(r2);
+    free(body);
+    assert_int_equal(srv_stop(&big, SIGTERM), 0);
+    remove_sqlite(file);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -300,6 +369,7 @@ int main(void)
         cmocka_unit_test(test_scene_auto),
         cmocka_unit_test(test_bad_scenes),
         cmocka_unit_test(test_scene_viscous),
+        cmocka_unit_test(test_scene_repeat_all_hits),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

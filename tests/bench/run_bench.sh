@@ -1,7 +1,8 @@
 #!/bin/sh
 # run_bench.sh BUILD — the accuracy-vs-time benchmark (`make bench`).
 # Runs BUILD/bench/accuracy (the tables, and BUILD/bench/accuracy.csv) and
-# BUILD/bench/scene (10^5 spheres: pair search, solves, JSON) and
+# BUILD/bench/scene (10^5 spheres: pair search, solves, JSON; then the same
+# scene through the daemon, run_bench_scene_http.sh) and
 # BUILD/bench/batch (CPU microseconds per `pendular batch` line, JSONL and
 # CSV, against the solve alone) and BUILD/bench/yl_domain (young-laplace's
 # coverage of a 625-case grid at three gaps), then
@@ -20,6 +21,9 @@ echo
 echo "wrote $OUT/accuracy.csv"
 echo
 "$OUT/scene"
+echo
+# The same scene through pendulard's POST /scene: first request and repeat.
+sh "$(dirname "$0")/run_bench_scene_http.sh" "$B"
 echo
 # What `pendular batch` costs per line around the solve (JSONL and CSV).
 "$OUT/batch" "$B"

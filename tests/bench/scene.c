@@ -201,13 +201,37 @@ static int run_once(const char *doc, size_t len, const char *model, int nthreads
     return st || !body ? -1 : 0;
 }
 
-int main(void)
+/* write_doc: the scene document into path, then one library run of it
+ * (toroidal: parse, search, solve, write, as POST /scene does them) for
+ * run_bench_scene_http.sh to compare the daemon with.  0 or 1. */
+static int write_doc(const char *path, const char *doc, size_t len, int nthreads)
+{
+    FILE *f = fopen(path, "wb");
+    if (!f || fwrite(doc, 1, len, f) != len || fclose(f) != 0) {
+        fprintf(stderr, "bench scene: cannot write %s\n", path);
+        return 1;
+    }
+    timing t;
+    if (run_once(doc, len, "toroidal", nthreads, &t)) return 1;
+    printf("library     %zu bridges, %d threads: total %.3f s (parse %.3f, search %.3f, "
+           "solve %.3f, write %.3f)\n",
+           t.bridges, t.threads, t.total, t.parse, t.search, t.solve, t.write);
+    return 0;
+}
+
+/* main: the table below; with --write FILE, write_doc instead. */
+int main(int argc, char **argv)
 {
     static const char *const models[] = {"toroidal", "rabinovich", "willett", "auto"};
     long nc = sysconf(_SC_NPROCESSORS_ONLN);
     int nthreads = nc < 1 ? 1 : nc > 64 ? 64 : (int)nc;
     size_t len;
     char *doc = make_scene_json(&len);
+    if (argc == 3 && strcmp(argv[1], "--write") == 0) {
+        int wrc = write_doc(argv[2], doc, len, nthreads);
+        free(doc);
+        return wrc;
+    }
     printf("solve threads: %d\n", nthreads);
     printf("%-12s %9s %9s %3s %8s %8s %8s %8s %8s %11s %11s %7s %7s %7s %7s %7s\n", "model",
            "examined", "bridges", "thr", "parse s", "search s", "solve s", "write s", "total s",
