@@ -86,7 +86,7 @@ $(B)/gen/yl_table_none.c: server/embed.sh
 
 $(B)/tools/gen_yl_table: tools/gen_yl_table.c $(filter-out %/yl_table_data.o,$(LIB_OBJ)) $(B)/obj/$(B)/gen/yl_table_none.o
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) $^ -o $@ $(LDFLAGS) -lm
+	$(CC) $(CPPFLAGS) $(CFLAGS) $^ -o $@ $(LDFLAGS) -ljansson -lpthread -lm
 
 # Regenerate lib/auto_bounds.c: every model's error bounds per region, from
 # fresh random cases against young-laplace (a few minutes).

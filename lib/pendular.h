@@ -231,8 +231,10 @@ typedef struct {
  *                     only; no geometry, no limit of its own).
  *   "rabinovich"      the closed form of Rabinovich et al. 2005 (force
  *                     only; no limit of its own).
- *   "young-laplace-table"  the toroidal force times a correction to the
- *                     exact one tabulated from young-laplace (r >= 0.1,
+ *   "young-laplace-table"  the toroidal bridge's force (taken at the
+ *                     contact line on the larger sphere) times a correction
+ *                     to the exact one tabulated from young-laplace, within
+ *                     1e-3 of it (r >= 0.1,
  *                     angles <= 80 deg, V* / r^3 in [1e-8, 0.098], d up to
  *                     about 0.85 of the exact stability limit; elsewhere
  *                     not_supported naming the input) [1e-13].

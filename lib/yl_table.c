@@ -1,26 +1,26 @@
 /*
  * yl_table.c — model "young-laplace-table": the exact (young-laplace) force at
- * about the toroidal model's cost.  The toroidal force is multiplied by the
- * correction c = F_YL / F_toroidal interpolated (multilinearly) from a table
- * that tools/gen_yl_table.c computed once from the young-laplace model (grid,
- * coordinates and file format: yl_table.h).  Per case: Lian's closed-form
- * rupture distance and the thin-gap length place it on the grid, one
- * toroidal solve, and one interpolation of c on the 5-D grid.
+ * about the toroidal model's cost.  The toroidal bridge's force at the
+ * contact line on sphere A, F_A, is multiplied by the correction c = F_YL /
+ * F_A interpolated from a table that tools/gen_yl_table.c computed once from
+ * the young-laplace model (grid, coordinates, interpolation and file format:
+ * yl_table.h).  Per case: Lian's closed-form rupture distance and the
+ * thin-gap length place it on the grid, one toroidal solve, and one
+ * interpolation of c over 16 lines of 4 nodes.
  *
  * The domain is the grid's box (concave bridges, theta <= 80 deg, r >= 0.1,
  * V* / r^3 in [1e-8, 0.0983], d <= D_Lian) minus the cells whose stencil
  * touches a node without a value: beyond 0.85 of the young-laplace stability
  * limit, or where a solve failed.  Outside it the model answers
  * PENDULAR_ENOTSUP naming the input (auto then falls back to young-laplace).
- * Measured error against young-laplace (tests/test_yl_table.c, README):
- * 3e-4 median, up to 1e-2.
+ * Measured error against young-laplace: tests/test_yl_table.c, README.
  *
  * Only the force is corrected: the pressure, filling angles and meniscus
  * geometry of a result are the toroidal model's, and force_tension /
- * force_pressure are the toroidal split scaled by c (they sum to the force).
- * Its own rupture limit ("model") is the young-laplace stability limit as
- * tabulated (q D_Lian, multilinear in q: within a few per cent, the worst
- * where the limit has its cusp).
+ * force_pressure are the toroidal split scaled to the corrected force (they
+ * sum to it).  Its own rupture limit ("model") is the young-laplace
+ * stability limit as tabulated (q D_Lian, multilinear in q: within a few per
+ * cent, the worst where the limit has its cusp).
  */
 #include <math.h>
 #include <string.h>
@@ -33,8 +33,18 @@
 extern const unsigned char pendular_yl_table[];
 extern const size_t pendular_yl_table_len;
 
-static const double axis_lo[5] = {-1.0, 0.0, 0.0, 0.01, 0.22360679774997896964};
-static const double axis_hi[5] = {0.0, YLT_THETA_MAX, YLT_THETA_MAX, 0.56, 1.0};
+/* The domain on the first four axes: log10 r in [-1, 0], angles in [0,
+ * YLT_THETA_MAX], u = (V* / r^3)^(1/8) in [0.1, sqrt(0.56)] (V* / r^3 from
+ * 1e-8 to 0.56^4).  The grid reaches one node further below r = 0.1 and
+ * above YLT_THETA_MAX, so that the second differences there are centred
+ * (an end of the grid has only an extrapolated one, measured 2x less
+ * accurate). */
+static const double dom_lo[4] = {-1.0, 0.0, 0.0, 0.1};
+static const double dom_hi[4] = {0.0, YLT_THETA_MAX, YLT_THETA_MAX, 0.74833147735478827712};
+static const double axis_lo[5] = {-1.0 - 1.0 / (YLT_NR - 2), 0.0, 0.0, 0.1, 0.0};
+static const double axis_hi[5] = {0.0, YLT_THETA_MAX * (YLT_NA - 1) / (YLT_NA - 2),
+                                  YLT_THETA_MAX * (YLT_NB - 1) / (YLT_NB - 2),
+                                  0.74833147735478827712, 1.0};
 static const int axis_n[5] = {YLT_NR, YLT_NA, YLT_NB, YLT_NW, YLT_NS};
 static const char *const axis_field[5] = {"radius_ratio", "contact_angle_a", "contact_angle_b",
                                           "volume", "separation"};
@@ -57,11 +67,11 @@ static void put_u32(unsigned char *p, unsigned long v)
     for (int i = 0; i < 4; i++) p[i] = (unsigned char)(v >> (8 * i));
 }
 
-/* ylt_header: see yl_table.h.  "PDYLT001", the five node counts (u32), the
+/* ylt_header: see yl_table.h.  "PDYLT002", the five node counts (u32), the
  * five lower then upper axis ends (binary64, little-endian). */
 void ylt_header(unsigned char *h)
 {
-    memcpy(h, "PDYLT001", 8);
+    memcpy(h, "PDYLT002", 8);
     for (int k = 0; k < 5; k++) put_u32(h + 8 + 4 * k, (unsigned long)axis_n[k]);
     for (int k = 0; k < 10; k++) {
         double x = k < 5 ? axis_lo[k] : axis_hi[k - 5];
@@ -83,10 +93,10 @@ static double node_x(int k, int i)
 static pendular_ncase node_case(int ir, int ia, int ib, int iw)
 {
     pendular_ncase nc;
-    double w = node_x(3, iw);
+    double u = node_x(3, iw), u2 = u * u, u4 = u2 * u2;
     nc.radius_ratio = pow(10.0, node_x(0, ir));
     nc.separation = 0.0;
-    nc.volume = w * w * w * w * nc.radius_ratio * nc.radius_ratio * nc.radius_ratio;
+    nc.volume = u4 * u4 * nc.radius_ratio * nc.radius_ratio * nc.radius_ratio;
     nc.contact_angle_a = node_x(1, ia);
     nc.contact_angle_b = node_x(2, ib);
     return nc;
@@ -116,6 +126,15 @@ static double sep_of(const pendular_ncase *nc, double x)
     return l * sinh(x * asinh(pendular_lian_distance(nc) / l));
 }
 
+/* ylt_force_a: see yl_table.h.  The toroidal force is y (kappa y_A +
+ * sin beta_A) at its section of height y = neck_radius (torus.c), so at the
+ * contact line on A, y_A = sin(psi), it is sin(psi) / y times that. */
+double ylt_force_a(const pendular_nresult *t)
+{
+    double f = sin(t->filling_angle_a * PENDULAR_DEG) * t->force / t->neck_radius;
+    return isfinite(f) && f > 0.0 ? f : 0.0;
+}
+
 /* ylt_line: see yl_table.h.  young-laplace's limit at its default tolerance
  * 1e-8 (it only sets the cut), its force at 1e-10, the toroidal force at
  * 1e-13; each solve cold (no warm start), so that any line can be recomputed
@@ -142,47 +161,48 @@ void ylt_line(int ir, int ia, int ib, int iw, float *q, float *c)
         if (pendular_model_young_laplace.solve(&nc, &o, 1e-10, NULL, &fy, &err) != PENDULAR_OK ||
             pendular_model_toroidal.solve(&nc, &o, 1e-13, NULL, &ft, &err) != PENDULAR_OK)
             continue;
-        double r = fy.force / ft.force;
-        if (isfinite(r) && r > 0.0) c[is] = (float)r;
+        double fa = ylt_force_a(&ft), r = fy.force / fa;
+        if (fa > 0.0 && isfinite(r) && r > 0.0) c[is] = (float)r;
     }
 }
 
-/* A 1-D interpolation stencil: the first node, the count (2 or 4) and the
- * weights. */
-typedef struct {
-    int i0, m;
-    double w[4];
-} stencil;
-
-/* stencil_at: the stencil of x on axis k, linear (cubic = 0) or the cubic
- * Lagrange polynomial through the 4 nearest nodes (shifted inwards at the
- * ends).  x must lie in [lo, hi]. */
-static void stencil_at(int k, double x, int cubic, stencil *s)
+/* second_difference: along axis k (stride st, n nodes) through the node
+ * at index node (position i on the axis), the centred second difference
+ * c[j-1] - 2 c[j] + c[j+1] at position j, in *d; 0 if j is an end (or off
+ * the axis) or one of the three has no value. */
+static int second_difference(const float *c, size_t node, size_t st, int i, int j, int n,
+                             double *d)
 {
-    int n = axis_n[k];
-    double t = (x - axis_lo[k]) / (axis_hi[k] - axis_lo[k]) * (n - 1);
-    int i = (int)t;
-    if (i > n - 2) i = n - 2;
-    if (i < 0) i = 0;
-    if (!cubic) {
-        double f = t - i;
-        s->i0 = i;
-        s->m = 2;
-        s->w[0] = 1.0 - f;
-        s->w[1] = f;
-        s->w[2] = s->w[3] = 0.0;
-        return;
+    if (j < 1 || j > n - 2) return 0;
+    size_t m = j >= i ? node + (size_t)(j - i) * st : node - (size_t)(i - j) * st;
+    double a = c[m - st], b = c[m], e = c[m + st];
+    if (a == 0.0 || b == 0.0 || e == 0.0) return 0;
+    *d = a - 2.0 * b + e;
+    return 1;
+}
+
+/* ylt_second_differences: see yl_table.h. */
+void ylt_second_differences(const float *c, float *const d[4])
+{
+    size_t stride[5];
+    stride[4] = 1;
+    for (int k = 3; k >= 0; k--) stride[k] = stride[k + 1] * (size_t)axis_n[k + 1];
+    for (int k = 0; k < 4; k++) {
+        size_t st = stride[k];
+        int n = axis_n[k];
+        for (size_t node = 0; node < YLT_NC; node++) {
+            int i = (int)(node / st % (size_t)n);
+            double v = 0.0, v1, v2;
+            if (c[node] == 0.0f || second_difference(c, node, st, i, i, n, &v)) {
+                /* no value, or the centred difference */
+            } else if (second_difference(c, node, st, i, i - 1, n, &v1)) {
+                v = second_difference(c, node, st, i, i - 2, n, &v2) ? 2.0 * v1 - v2 : v1;
+            } else if (second_difference(c, node, st, i, i + 1, n, &v1)) {
+                v = second_difference(c, node, st, i, i + 2, n, &v2) ? 2.0 * v1 - v2 : v1;
+            }
+            d[k][node] = (float)v;
+        }
     }
-    int i0 = i - 1;
-    if (i0 < 0) i0 = 0;
-    if (i0 > n - 4) i0 = n - 4;
-    double p = t - i0;
-    s->i0 = i0;
-    s->m = 4;
-    s->w[0] = -(p - 1.0) * (p - 2.0) * (p - 3.0) / 6.0;
-    s->w[1] = p * (p - 2.0) * (p - 3.0) / 2.0;
-    s->w[2] = -p * (p - 1.0) * (p - 3.0) / 2.0;
-    s->w[3] = p * (p - 1.0) * (p - 2.0) / 6.0;
 }
 
 /* value_at: the k-th binary32 value of the array at d (little-endian). */
@@ -201,78 +221,131 @@ static inline double value_at(const unsigned char *d, size_t k)
     return (double)f;
 }
 
-/* interp: the tensor-product interpolation over nd (4 or 5) stencils of
- * the array of binary32 values at d, whose dimensions are axis_n[0..nd-1]
- * (last fastest); *bad set to 1 if a node of the stencil holds 0 (no
- * value).  The last axis is summed innermost over contiguous values. */
-static double interp(const unsigned char *d, const stencil *s, int nd, int *bad)
+/* cell_of: the cell i (0..n-2) of x on axis k and the fraction t in [0, 1]
+ * of x along it.  x must lie in [lo, hi]. */
+static int cell_of(int k, double x, double *t)
 {
-    size_t stride[5];
-    stride[nd - 1] = 1;
-    for (int k = nd - 2; k >= 0; k--) stride[k] = stride[k + 1] * (size_t)axis_n[k + 1];
-    const stencil *in = &s[nd - 1];
-    int j[4] = {0, 0, 0, 0};
-    double sum = 0.0;
-    for (;;) {
-        size_t idx = (size_t)in->i0;
-        double w = 1.0;
-        for (int k = 0; k < nd - 1; k++) {
-            idx += (size_t)(s[k].i0 + j[k]) * stride[k];
-            w *= s[k].w[j[k]];
-        }
-        double row = 0.0;
-        for (int m = 0; m < in->m; m++) {
-            double v = value_at(d, idx + (size_t)m);
-            if (v == 0.0) *bad = 1;
-            row += in->w[m] * v;
-        }
-        sum += w * row;
-        int k = nd - 2;
-        while (k >= 0 && ++j[k] == s[k].m) j[k--] = 0;
-        if (k < 0) break;
-    }
-    return sum;
+    int n = axis_n[k];
+    double p = (x - axis_lo[k]) / (axis_hi[k] - axis_lo[k]) * (n - 1);
+    int i = (int)p;
+    if (i > n - 2) i = n - 2;
+    if (i < 0) i = 0;
+    *t = p - i;
+    return i;
 }
 
-/* locate: the stencils of nc's first four coordinates (cubic: bit mask of
- * the cubic axes), or PENDULAR_ENOTSUP naming the input outside the box or
- * the build's table missing. */
-static pendular_status locate(const pendular_ncase *nc, unsigned cubic, stencil *s,
-                              pendular_error *err)
+/* locate: nc's cells i[k] and fractions t[k] on the first four axes, or
+ * PENDULAR_ENOTSUP naming the input outside the box or the build's table
+ * missing. */
+static pendular_status locate(const pendular_ncase *nc, int *i, double *t, pendular_error *err)
 {
-    if (pendular_yl_table_len != YLT_BYTES || memcmp(pendular_yl_table, "PDYLT001", 8) != 0)
+    if (pendular_yl_table_len != YLT_BYTES || memcmp(pendular_yl_table, "PDYLT002", 8) != 0)
         return pendular_fail(err, PENDULAR_ENOTSUP, "model",
                              "young-laplace-table: this build has no table for its grid "
                              "(run make table)");
     double r = nc->radius_ratio;
     double x[4] = {log10(r), nc->contact_angle_a, nc->contact_angle_b,
-                   sqrt(sqrt(nc->volume / (r * r * r)))};
+                   sqrt(sqrt(sqrt(nc->volume / (r * r * r))))};
     for (int k = 0; k < 4; k++) {
-        if (!(x[k] >= axis_lo[k] && x[k] <= axis_hi[k]))
+        if (!(x[k] >= dom_lo[k] && x[k] <= dom_hi[k]))
             return pendular_fail(err, PENDULAR_ENOTSUP, axis_field[k],
                                  "young-laplace-table covers r in [0.1, 1], angles in [0, %g] "
-                                 "deg and V* / r^3 in [1e-8, %.4g]: %s is outside",
-                                 YLT_THETA_MAX, pow(axis_hi[3], 4), axis_field[k]);
-        stencil_at(k, x[k], (cubic >> k) & 1u, &s[k]);
+                                 "deg and V* / r^3 in [1e-8, 0.0983]: %s is outside",
+                                 YLT_THETA_MAX, axis_field[k]);
+        i[k] = cell_of(k, x[k], &t[k]);
     }
     return PENDULAR_OK;
 }
 
-/* ylt_eval: see yl_table.h. */
-pendular_status ylt_eval(const pendular_ncase *nc, unsigned cubic, double *c,
+/* ylt_eval: see yl_table.h.  The 16 corners e of the 4-D cell (bit 3 - k of
+ * e: the upper node along axis k), each a line of YLT_NS nodes of YLT_NV
+ * values, of which the x4 stencil reads m consecutive nodes. */
+pendular_status ylt_eval(const pendular_ncase *nc, unsigned mode, double *c,
                          pendular_error *err)
 {
-    stencil s[5];
-    pendular_status st = locate(nc, cubic, s, err);
+    int i[4];
+    double t[4];
+    pendular_status st = locate(nc, i, t, err);
     if (st != PENDULAR_OK) return st;
     double x = sep_coord(nc);
-    if (!(x <= 1.0))
+    if (!(x >= 0.0 && x <= 1.0))
         return pendular_fail(err, PENDULAR_ENOTSUP, "separation",
                              "young-laplace-table covers separations up to Lian's rupture "
                              "distance");
-    stencil_at(4, x, (cubic >> 4) & 1u, &s[4]);
+    /* x4: 4 consecutive nodes from is, weights wx: the Lagrange cubic
+       through the 4 nearest (shifted inwards at the ends), else linear (the
+       other two weights 0; only the nodes with a weight are checked) */
+    double ts, wx[4] = {0.0, 0.0, 0.0, 0.0};
+    int ic = cell_of(4, x, &ts), is = ic - 1, used = 0xf;
+    if (is < 0) is = 0;
+    if (is > YLT_NS - 4) is = YLT_NS - 4;
+    int jl = ic - is; /* the cell's lower node in the stencil */
+    if (mode & 0x10u) {
+        double p = ic - is + ts;
+        wx[0] = -(p - 1.0) * (p - 2.0) * (p - 3.0) / 6.0;
+        wx[1] = p * (p - 2.0) * (p - 3.0) / 2.0;
+        wx[2] = -p * (p - 1.0) * (p - 3.0) / 2.0;
+        wx[3] = p * (p - 1.0) * (p - 2.0) / 6.0;
+    } else {
+        wx[jl] = 1.0 - ts;
+        wx[jl + 1] = ts;
+        used = 3 << jl;
+    }
+    /* per axis k < 4 and end s: the value weight a[k][s] and the second
+       difference's b[k][s] (0 where mode says linear) */
+    double a[4][2], b[4][2];
+    for (int k = 0; k < 4; k++) {
+        double u = t[k], g = (mode >> k) & 1u ? -u * (1.0 - u) / 6.0 : 0.0;
+        a[k][0] = 1.0 - u;
+        a[k][1] = u;
+        b[k][0] = g * (2.0 - u);
+        b[k][1] = g * (1.0 + u);
+    }
+    static const size_t stride[4] = {(size_t)YLT_NA * YLT_NB * YLT_NW, (size_t)YLT_NB * YLT_NW,
+                                     YLT_NW, 1};
+    const unsigned char *base = pendular_yl_table + YLT_HEADER + 4 * YLT_NQ;
+    size_t line0 = 0;
+    for (int k = 0; k < 4; k++) line0 += (size_t)i[k] * stride[k];
+    /* per corner, the 4 x4 nodes' YLT_NV = 5 values are contiguous: c
+       along x4 by the weights wx, the second differences (small terms)
+       linearly over the cell; then each times the corner's weight of that
+       value, summed over the corners (five independent sums, written out;
+       in binary32, whose rounding, ~1e-7 relative, is far below the
+       table's error, so the values need no conversion) */
+    float acc0 = 0.0f, acc1 = 0.0f, acc2 = 0.0f, acc3 = 0.0f, acc4 = 0.0f;
+    float fx0 = (float)wx[0], fx1 = (float)wx[1], fx2 = (float)wx[2], fx3 = (float)wx[3];
+    float fl0 = (float)(1.0 - ts), fl1 = (float)ts;
+    float fa[4][2], fb[4][2];
+    for (int k = 0; k < 4; k++)
+        for (int s = 0; s < 2; s++) {
+            fa[k][s] = (float)a[k][s];
+            fb[k][s] = (float)b[k][s];
+        }
     int bad = 0;
-    *c = interp(pendular_yl_table + YLT_HEADER + 4 * YLT_NQ, s, 5, &bad);
+    for (int e = 0; e < 16; e++) {
+        int s0 = e >> 3 & 1, s1 = e >> 2 & 1, s2 = e >> 1 & 1, s3 = e & 1;
+        float a01 = fa[0][s0] * fa[1][s1], a23 = fa[2][s2] * fa[3][s3];
+        size_t line = line0 + (size_t)s0 * stride[0] + (size_t)s1 * stride[1] +
+                      (size_t)s2 * stride[2] + (size_t)s3;
+        const unsigned char *p = base + 4 * YLT_NV * (line * YLT_NS + (size_t)is);
+        float v[4 * YLT_NV];
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+        memcpy(v, p, sizeof v);
+#else
+        for (int k = 0; k < 4 * YLT_NV; k++) v[k] = (float)value_at(p, (size_t)k);
+#endif
+        bad |= ((used & 1) && v[0] == 0.0f) | ((used & 2) && v[YLT_NV] == 0.0f) |
+               ((used & 4) && v[2 * YLT_NV] == 0.0f) | ((used & 8) && v[3 * YLT_NV] == 0.0f);
+        const float *lo = v + jl * YLT_NV, *hi = lo + YLT_NV;
+        acc0 += a01 * a23 *
+                (fx0 * v[0] + fx1 * v[YLT_NV] + fx2 * v[2 * YLT_NV] + fx3 * v[3 * YLT_NV]);
+        acc1 += fb[0][s0] * fa[1][s1] * a23 * (fl0 * lo[1] + fl1 * hi[1]);
+        acc2 += fa[0][s0] * fb[1][s1] * a23 * (fl0 * lo[2] + fl1 * hi[2]);
+        acc3 += a01 * fb[2][s2] * fa[3][s3] * (fl0 * lo[3] + fl1 * hi[3]);
+        acc4 += a01 * fa[2][s2] * fb[3][s3] * (fl0 * lo[4] + fl1 * hi[4]);
+    }
+    double sum = (double)acc0 + (double)acc1 + (double)acc2 + (double)acc3 + (double)acc4;
+    *c = sum;
     if (bad)
         return pendular_fail(err, PENDULAR_ENOTSUP, "separation",
                              "young-laplace-table covers separations up to about %g of the "
@@ -285,11 +358,26 @@ pendular_status ylt_eval(const pendular_ncase *nc, unsigned cubic, double *c,
 /* ylt_limit_of: see yl_table.h. */
 pendular_status ylt_limit_of(const pendular_ncase *nc, double *D, pendular_error *err)
 {
-    stencil s[4];
-    pendular_status st = locate(nc, 0u, s, err);
+    int i[4];
+    double t[4];
+    pendular_status st = locate(nc, i, t, err);
     if (st != PENDULAR_OK) return st;
+    const unsigned char *q = pendular_yl_table + YLT_HEADER;
+    double sum = 0.0;
     int bad = 0;
-    *D = interp(pendular_yl_table + YLT_HEADER, s, 4, &bad) * pendular_lian_distance(nc);
+    for (int e = 0; e < 16; e++) {
+        size_t idx = 0;
+        double w = 1.0;
+        for (int k = 0; k < 4; k++) {
+            int s = e >> (3 - k) & 1;
+            idx = idx * (size_t)axis_n[k] + (size_t)(i[k] + s);
+            w *= s ? t[k] : 1.0 - t[k];
+        }
+        double v = value_at(q, idx);
+        bad |= v == 0.0;
+        sum += w * v;
+    }
+    *D = sum * pendular_lian_distance(nc);
     if (bad)
         return pendular_fail(err, PENDULAR_ENOTSUP, "volume",
                              "young-laplace-table: the young-laplace limit failed near this case");
@@ -297,7 +385,8 @@ pendular_status ylt_limit_of(const pendular_ncase *nc, double *D, pendular_error
 }
 
 /* ylt_solve: the model's solve (see model.h): the toroidal solve (its warm
- * state and iterations), the force corrected by the tabulated c. */
+ * state and iterations), the force F_A c with F_A from the toroidal bridge
+ * and c tabulated. */
 static pendular_status ylt_solve(const pendular_ncase *nc, const pendular_options *o, double tol,
                                  const pendular_nresult *warm, pendular_nresult *out,
                                  pendular_error *err)
@@ -307,9 +396,15 @@ static pendular_status ylt_solve(const pendular_ncase *nc, const pendular_option
     if (st != PENDULAR_OK) return st;
     if ((st = pendular_model_toroidal.solve(nc, o, tol, warm, out, err)) != PENDULAR_OK)
         return st;
-    out->force *= c;
-    out->force_tension *= c;
-    out->force_pressure *= c;
+    double fa = ylt_force_a(out);
+    if (!(fa > 0.0))
+        return pendular_fail(err, PENDULAR_ENOTSUP, "separation",
+                             "young-laplace-table: the toroidal bridge here has no positive "
+                             "force on sphere A to correct");
+    double k = c * fa / out->force;
+    out->force = c * fa;
+    out->force_tension *= k;
+    out->force_pressure *= k;
     return PENDULAR_OK;
 }
 

@@ -1,12 +1,12 @@
 /*
  * test_yl_table.c — the "young-laplace-table" model: the embedded data is
  * what the generator computes (three lines of nodes recomputed by ylt_line
- * and compared bit for bit, and the header of this build's grid); on fresh
- * random cases inside the table's domain (fixed seed, drawn off the grid) the
- * force is within 1e-2 of young-laplace's (3e-4 in the median); outside the
- * domain each input gives not_supported naming it; the caller's labels do not
- * matter; and the tabulated stability limit (rupture "model") is close to
- * young-laplace's.
+ * and compared bit for bit, the second differences recomputed from the
+ * stored values, and the header of this build's grid); on fresh random
+ * cases inside the table's domain (fixed seed, drawn off the grid) the force
+ * is within 1e-3 of young-laplace's; outside the domain each input gives
+ * not_supported naming it; the caller's labels do not matter; and the
+ * tabulated stability limit (rupture "model") is close to young-laplace's.
  */
 #include "testutil.h"
 
@@ -26,9 +26,9 @@ static float f32_at(const unsigned char *d, size_t i)
     return f;
 }
 
-/* The embedded file has this grid's header and size, and three lines of
- * nodes (corners and the middle of the grid) recomputed now are the stored
- * bits. */
+/* The embedded file has this grid's header and size; three lines of nodes
+ * (corners and the middle of the grid) recomputed now are the stored bits;
+ * and the stored second differences are those of the stored values. */
 static void test_slice_bit_for_bit(void **state)
 {
     (void)state;
@@ -38,7 +38,9 @@ static void test_slice_bit_for_bit(void **state)
     ylt_header(h);
     assert_int_equal(len, YLT_BYTES);
     assert_memory_equal(d, h, YLT_HEADER);
-    static const int lines[3][4] = {{0, 0, 0, 0}, {2, 4, 6, 5}, {YLT_NR - 1, YLT_NA - 1, 0, YLT_NW - 1}};
+    static const int lines[3][4] = {
+        {0, 0, 0, 0}, {YLT_NR / 2, YLT_NA / 2, 3 * YLT_NB / 4, YLT_NW / 2},
+        {YLT_NR - 1, YLT_NA - 1, 0, YLT_NW - 1}};
     for (int k = 0; k < 3; k++) {
         const int *l = lines[k];
         float q, c[YLT_NS];
@@ -48,12 +50,28 @@ static void test_slice_bit_for_bit(void **state)
         float sq = f32_at(d, line);
         if (memcmp(&q, &sq, 4) != 0) fail_msg("line %d: q %.9g stored %.9g", k, (double)q, (double)sq);
         assert_true(q > 0.0f);
+        int valued = 0;
         for (int is = 0; is < YLT_NS; is++) {
-            float sc = f32_at(d, YLT_NQ + line * YLT_NS + (size_t)is);
+            float sc = f32_at(d, YLT_NQ + YLT_NV * (line * YLT_NS + (size_t)is));
             if (memcmp(&c[is], &sc, 4) != 0)
                 fail_msg("line %d node %d: c %.9g stored %.9g", k, is, (double)c[is], (double)sc);
+            valued += c[is] > 0.0f;
         }
+        assert_true(valued >= YLT_NS / 3);
     }
+    float *c = malloc(YLT_NC * sizeof *c), *dd[4];
+    assert_non_null(c);
+    for (int k = 0; k < 4; k++) assert_non_null(dd[k] = malloc(YLT_NC * sizeof **dd));
+    for (size_t n = 0; n < YLT_NC; n++) c[n] = f32_at(d, YLT_NQ + YLT_NV * n);
+    ylt_second_differences(c, dd);
+    for (size_t n = 0; n < YLT_NC; n++)
+        for (int k = 0; k < 4; k++) {
+            float sd = f32_at(d, YLT_NQ + YLT_NV * n + 1 + (size_t)k);
+            if (memcmp(&dd[k][n], &sd, 4) != 0)
+                fail_msg("node %zu: D_%d %.9g stored %.9g", n, k, (double)dd[k][n], (double)sd);
+        }
+    free(c);
+    for (int k = 0; k < 4; k++) free(dd[k]);
 }
 
 /* xorshift64: the test's fixed-seed generator, uniform in [0, 1). */
@@ -65,15 +83,14 @@ static double uniform(unsigned long long *s)
     return (double)(*s >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/* On 600 fresh random cases (r log-uniform in [0.1, 1], angles in [0, 80],
- * (V* / r^3)^(1/4) in [0.01, 0.56], d uniform in [0, Lian's D]) the table's
- * force is within TABLE_ERROR of young-laplace at 1e-10, wherever the table
- * answers, and it answers a third of them at least (it refuses beyond about
- * 0.85 of the stability limit, 0.4 to 1.0 of Lian's distance).  The issue's
- * target is 1e-3; this grid reaches it in the median (3e-4) but not in the
- * tail: multilinear interpolation on it leaves up to about 1e-2 (and cubic
- * on every axis, 8x the cost, 1.4e-3): README, "Ask for an accuracy". */
-#define TABLE_ERROR 1e-2
+/* On 800 fresh random cases (r log-uniform in [0.1, 1], angles in [0, 80],
+ * V* / r^3 log-uniform in [1e-8, 0.0983] for half of them and (V* /
+ * r^3)^(1/4) uniform in [0.01, 0.56] for the other half, d uniform in [0,
+ * Lian's D]) the table's force is within 1e-3 of young-laplace at 1e-10,
+ * wherever the table answers, and it answers a third of them at least (it
+ * refuses beyond about 0.85 of the stability limit, 0.4 to 1.0 of Lian's
+ * distance).  The issue's target; measured worst and median: README. */
+#define TABLE_ERROR 1e-3
 static void test_within_1e3_of_young_laplace(void **state)
 {
     (void)state;
@@ -83,15 +100,16 @@ static void test_within_1e3_of_young_laplace(void **state)
     oy.model = "young-laplace";
     oy.tolerance = 1e-10;
     oy.rupture = "model";
-    int answered = 0, refused = 0, n = 600;
-    double worst = 0.0;
+    int answered = 0, refused = 0, unreferenced = 0, n = 800;
+    double worst = 0.0, lo = log10(1e-8), hi = 4.0 * log10(0.56);
     for (int i = 0; i < n; i++) {
         pendular_ncase nc;
         nc.radius_ratio = pow(10.0, -uniform(&seed));
         nc.contact_angle_a = 80.0 * uniform(&seed);
         nc.contact_angle_b = 80.0 * uniform(&seed);
         double w = 0.01 + 0.55 * uniform(&seed), r = nc.radius_ratio;
-        nc.volume = w * w * w * w * r * r * r;
+        double v = i % 2 ? w * w * w * w : pow(10.0, lo + (hi - lo) * uniform(&seed));
+        nc.volume = v * r * r * r;
         nc.separation = 0.0;
         nc.separation = uniform(&seed) * pendular_lian_distance(&nc);
         pendular_nresult a, b;
@@ -103,10 +121,16 @@ static void test_within_1e3_of_young_laplace(void **state)
         }
         if (st != PENDULAR_OK) fail_msg("table status %d: %s", st, e.message);
         if (a.ruptured) continue;
-        if (pendular_solve(&nc, &oy, NULL, &b, &e) != PENDULAR_OK)
-            fail_msg("young-laplace failed where the table answered: r=%g V=%g ta=%g tb=%g d=%g: %s",
-                     nc.radius_ratio, nc.volume, nc.contact_angle_a, nc.contact_angle_b,
-                     nc.separation, e.message);
+        if (pendular_solve(&nc, &oy, NULL, &b, &e) != PENDULAR_OK) {
+            /* the reference's own failures (young-laplace at 1e-10 on the
+               smallest volumes) are counted, and must stay rare */
+            print_message("young-laplace failed where the table answered: r=%g V=%g ta=%g tb=%g "
+                          "d=%g: %s\n",
+                          nc.radius_ratio, nc.volume, nc.contact_angle_a, nc.contact_angle_b,
+                          nc.separation, e.message);
+            unreferenced++;
+            continue;
+        }
         double err = fabs(a.force / b.force - 1.0);
         if (err > TABLE_ERROR)
             fail_msg("r=%g V=%g ta=%g tb=%g d=%g: table %.9g young-laplace %.9g (%.2e)",
@@ -115,8 +139,10 @@ static void test_within_1e3_of_young_laplace(void **state)
         worst = fmax(worst, err);
         answered++;
     }
-    print_message("table: %d answered (worst %.2e), %d refused\n", answered, worst, refused);
+    print_message("table: %d answered (worst %.2e), %d refused, %d without a reference\n",
+                  answered, worst, refused, unreferenced);
     assert_true(answered > n / 3);
+    assert_true(unreferenced <= answered / 50);
 }
 
 /* expect_outside: the table refuses nc with not_supported naming field. */

@@ -68,7 +68,7 @@ static const setting settings[] = {
     {"young-laplace", "tol=1e-12 (reference)", 1e-12, 0, 0},
     {"willett", "closed form", 0, 0, 0},
     {"rabinovich", "closed form", 0, 0, 0},
-    {"young-laplace-table", "multilinear", 0, 0, 0},
+    {"young-laplace-table", "cubic", 0, 0, 0},
     {"auto", "max_error=default", 0, 0, 0},
     {"auto", "max_error=0.1", 0, 0, 0.1},
     {"auto", "max_error=0.01", 0, 0, 0.01},
@@ -299,7 +299,7 @@ static void ratios(const double *tmed, const double *itm)
 {
     int tor = find_setting("toroidal", "tol=1e-12 (default)");
     int yl = find_setting("young-laplace", "tol=1e-8 (default)");
-    int tab = find_setting("young-laplace-table", "multilinear");
+    int tab = find_setting("young-laplace-table", "cubic");
     printf("\ntime ratios (medians of this run; default max_error = toroidal's bound %.3g)\n",
            pendular_auto_default_max_error);
     int tn1 = find_setting("toroidal-newton", "increments=1");
