@@ -164,6 +164,43 @@ void ylt_line(int ir, int ia, int ib, int iw, float *q, float *c)
         double fa = ylt_force_a(&ft), r = fy.force / fa;
         if (fa > 0.0 && isfinite(r) && r > 0.0) c[is] = (float)r;
     }
+    ylt_drop_jumps(c);
+}
+
+/* predicted: the value at node i of the line c predicted by its neighbours
+ * (their mean, else the linear extrapolation from the two on one side) in
+ * *p; 0 if there is no such pair. */
+static int predicted(const float *c, int i, double *p)
+{
+    int n = YLT_NS;
+    if (i >= 1 && i + 1 < n && c[i - 1] > 0.0f && c[i + 1] > 0.0f)
+        *p = 0.5 * ((double)c[i - 1] + (double)c[i + 1]);
+    else if (i >= 2 && c[i - 1] > 0.0f && c[i - 2] > 0.0f)
+        *p = 2.0 * (double)c[i - 1] - (double)c[i - 2];
+    else if (i + 2 < n && c[i + 1] > 0.0f && c[i + 2] > 0.0f)
+        *p = 2.0 * (double)c[i + 1] - (double)c[i + 2];
+    else
+        return 0;
+    return 1;
+}
+
+/* ylt_drop_jumps: see yl_table.h.  The worst node first, until none is
+ * off: a wrong node also moves its neighbours' predictions. */
+void ylt_drop_jumps(float *c)
+{
+    for (;;) {
+        int worst = -1;
+        double dev = YLT_JUMP;
+        for (int i = 0; i < YLT_NS; i++) {
+            double p;
+            if (c[i] > 0.0f && predicted(c, i, &p) && fabs((double)c[i] / p - 1.0) > dev) {
+                dev = fabs((double)c[i] / p - 1.0);
+                worst = i;
+            }
+        }
+        if (worst < 0) return;
+        c[worst] = 0.0f;
+    }
 }
 
 /* second_difference: along axis k (stride st, n nodes) through the node

@@ -72,6 +72,7 @@
 #define YLT_NV 5 /* values per node: c and its second differences along x0..x3 */
 #define YLT_THETA_MAX 80.0
 #define YLT_CUT 0.85
+#define YLT_JUMP 0.25 /* ylt_drop_jumps */
 #define YLT_CUBIC 0x1fu /* ylt_eval's mode of the model: cubic along every axis */
 #define YLT_HEADER 108
 #define YLT_NQ ((size_t)YLT_NR * YLT_NA * YLT_NB * YLT_NW)
@@ -92,8 +93,16 @@ void ylt_header(unsigned char *h);
 /* ylt_line: compute the table's values on the line of nodes (ir, ia, ib,
  * iw): *q (0 if the young-laplace limit failed) and c[0..YLT_NS-1] (0 where a
  * solve failed or beyond the cut), exactly as the generator stores them
- * (binary32). */
+ * (binary32); nodes whose value jumps are dropped (ylt_drop_jumps). */
 void ylt_line(int ir, int ia, int ib, int iw, float *q, float *c);
+
+/* ylt_drop_jumps: in the line c of YLT_NS values (0: none), set to 0 each
+ * value off by more than YLT_JUMP (relative) from what its neighbours
+ * predict (their mean, else the linear extrapolation from one side): a
+ * young-laplace solve that fell on another bridge (seen: 6x too small a
+ * force, at the largest volumes near the cut, between two right ones).
+ * Along a line c changes by at most a few per cent a node. */
+void ylt_drop_jumps(float *c);
 
 /* ylt_second_differences: from c on the whole 5-D grid (YLT_NC values, s
  * fastest), the second differences d[k][node] along axis k = 0..3 as the
