@@ -258,6 +258,12 @@ static inline double value_at(const unsigned char *d, size_t k)
     return (double)f;
 }
 
+/* value32: the k-th binary32 value of the array at d, as is. */
+static inline float value32(const unsigned char *d, size_t k)
+{
+    return (float)value_at(d, k);
+}
+
 /* cell_of: the cell i (0..n-2) of x on axis k and the fraction t in [0, 1]
  * of x along it.  x must lie in [lo, hi]. */
 static int cell_of(int k, double x, double *t)
@@ -348,38 +354,38 @@ pendular_status ylt_eval(const pendular_ncase *nc, unsigned mode, double *c,
        linearly over the cell; then each times the corner's weight of that
        value, summed over the corners (five independent sums, written out;
        in binary32, whose rounding, ~1e-7 relative, is far below the
-       table's error, so the values need no conversion) */
+       table's error, so the values need no conversion).  The corner
+       weights are products of a pair's over axes 0, 1 and one over 2, 3
+       (index 2 s_0 + s_1, resp. 2 s_2 + s_3). */
+    float w01[4], wb0[4], wb1[4], w23[4], wb2[4], wb3[4];
+    for (int h = 0; h < 4; h++) {
+        int u = h >> 1, v = h & 1;
+        w01[h] = (float)(a[0][u] * a[1][v]);
+        wb0[h] = (float)(b[0][u] * a[1][v]);
+        wb1[h] = (float)(a[0][u] * b[1][v]);
+        w23[h] = (float)(a[2][u] * a[3][v]);
+        wb2[h] = (float)(b[2][u] * a[3][v]);
+        wb3[h] = (float)(a[2][u] * b[3][v]);
+    }
     float acc0 = 0.0f, acc1 = 0.0f, acc2 = 0.0f, acc3 = 0.0f, acc4 = 0.0f;
     float fx0 = (float)wx[0], fx1 = (float)wx[1], fx2 = (float)wx[2], fx3 = (float)wx[3];
     float fl0 = (float)(1.0 - ts), fl1 = (float)ts;
-    float fa[4][2], fb[4][2];
-    for (int k = 0; k < 4; k++)
-        for (int s = 0; s < 2; s++) {
-            fa[k][s] = (float)a[k][s];
-            fb[k][s] = (float)b[k][s];
-        }
     int bad = 0;
     for (int e = 0; e < 16; e++) {
-        int s0 = e >> 3 & 1, s1 = e >> 2 & 1, s2 = e >> 1 & 1, s3 = e & 1;
-        float a01 = fa[0][s0] * fa[1][s1], a23 = fa[2][s2] * fa[3][s3];
-        size_t line = line0 + (size_t)s0 * stride[0] + (size_t)s1 * stride[1] +
-                      (size_t)s2 * stride[2] + (size_t)s3;
+        int h01 = e >> 2, h23 = e & 3;
+        size_t line = line0 + (size_t)(e >> 3) * stride[0] + (size_t)(e >> 2 & 1) * stride[1] +
+                      (size_t)(e >> 1 & 1) * stride[2] + (size_t)(e & 1);
         const unsigned char *p = base + 4 * YLT_NV * (line * YLT_NS + (size_t)is);
-        float v[4 * YLT_NV];
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-        memcpy(v, p, sizeof v);
-#else
-        for (int k = 0; k < 4 * YLT_NV; k++) v[k] = (float)value_at(p, (size_t)k);
-#endif
-        bad |= ((used & 1) && v[0] == 0.0f) | ((used & 2) && v[YLT_NV] == 0.0f) |
-               ((used & 4) && v[2 * YLT_NV] == 0.0f) | ((used & 8) && v[3 * YLT_NV] == 0.0f);
-        const float *lo = v + jl * YLT_NV, *hi = lo + YLT_NV;
-        acc0 += a01 * a23 *
-                (fx0 * v[0] + fx1 * v[YLT_NV] + fx2 * v[2 * YLT_NV] + fx3 * v[3 * YLT_NV]);
-        acc1 += fb[0][s0] * fa[1][s1] * a23 * (fl0 * lo[1] + fl1 * hi[1]);
-        acc2 += fa[0][s0] * fb[1][s1] * a23 * (fl0 * lo[2] + fl1 * hi[2]);
-        acc3 += a01 * fb[2][s2] * fa[3][s3] * (fl0 * lo[3] + fl1 * hi[3]);
-        acc4 += a01 * fa[2][s2] * fb[3][s3] * (fl0 * lo[4] + fl1 * hi[4]);
+        const unsigned char *lo = p + 4 * YLT_NV * (size_t)jl, *hi = lo + 4 * YLT_NV;
+        float c0 = value32(p, 0), c1 = value32(p, YLT_NV), c2 = value32(p, 2 * YLT_NV),
+              c3 = value32(p, 3 * YLT_NV);
+        bad |= ((used & 1) && c0 == 0.0f) | ((used & 2) && c1 == 0.0f) |
+               ((used & 4) && c2 == 0.0f) | ((used & 8) && c3 == 0.0f);
+        acc0 += w01[h01] * w23[h23] * (fx0 * c0 + fx1 * c1 + fx2 * c2 + fx3 * c3);
+        acc1 += wb0[h01] * w23[h23] * (fl0 * value32(lo, 1) + fl1 * value32(hi, 1));
+        acc2 += wb1[h01] * w23[h23] * (fl0 * value32(lo, 2) + fl1 * value32(hi, 2));
+        acc3 += w01[h01] * wb2[h23] * (fl0 * value32(lo, 3) + fl1 * value32(hi, 3));
+        acc4 += w01[h01] * wb3[h23] * (fl0 * value32(lo, 4) + fl1 * value32(hi, 4));
     }
     double sum = (double)acc0 + (double)acc1 + (double)acc2 + (double)acc3 + (double)acc4;
     *c = sum;
