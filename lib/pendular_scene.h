@@ -162,6 +162,14 @@ void pendular_scene_solve(const pendular_scene *s, pendular_scene_result *out, s
 int pendular_scene_solve_all(const pendular_scene *s, pendular_scene_result *out, int threads,
                              pendular_bridge_solver solve, void *ctx);
 
+/* pendular_scene_solve_blocks: pendular_scene_solve_all's threads and
+ * blocks of 256 pairs, each block [begin, end) handed to block(ctx, begin,
+ * end), which solves it (with pendular_scene_solve; the daemon first looks
+ * the whole block up in its cache).  Returns the threads that ran. */
+typedef void (*pendular_scene_block_fn)(void *ctx, size_t begin, size_t end);
+int pendular_scene_solve_blocks(pendular_scene_result *out, int threads,
+                                pendular_scene_block_fn block, void *ctx);
+
 /* pendular_scene_finish: after every pair is solved, drop pairs that did not
  * form a bridge (volume_per_bridge beyond rupture), sum the net forces and
  * the counts, and set effects.  Returns the first failed bridge's status

@@ -737,25 +737,28 @@ void pendular_scene_solve(const pendular_scene *s, pendular_scene_result *out, s
 typedef struct {
     const pendular_scene *s;
     pendular_scene_result *out;
+    pendular_scene_block_fn block;
     pendular_bridge_solver solve;
     void *ctx;
     atomic_size_t next;
 } solve_work;
 
-/* solve_blocks: solve blocks of SOLVE_BLOCK pairs until none is left. */
+/* solve_blocks: run blocks of SOLVE_BLOCK pairs until none is left. */
 static void *solve_blocks(void *arg)
 {
     solve_work *w = arg;
-    for (size_t b; (b = atomic_fetch_add(&w->next, SOLVE_BLOCK)) < w->out->n_pairs;)
-        pendular_scene_solve(w->s, w->out, b, b + SOLVE_BLOCK, w->solve, w->ctx);
+    for (size_t b; (b = atomic_fetch_add(&w->next, SOLVE_BLOCK)) < w->out->n_pairs;) {
+        size_t e = b + SOLVE_BLOCK < w->out->n_pairs ? b + SOLVE_BLOCK : w->out->n_pairs;
+        if (w->block) w->block(w->ctx, b, e);
+        else pendular_scene_solve(w->s, w->out, b, e, w->solve, w->ctx);
+    }
     return NULL;
 }
 
-/* pendular_scene_solve_all: see pendular_scene.h. */
-int pendular_scene_solve_all(const pendular_scene *s, pendular_scene_result *out, int threads,
-                             pendular_bridge_solver solve, void *ctx)
+/* run_blocks: w's blocks on threads threads (see pendular_scene_solve_all). */
+static int run_blocks(solve_work *w, int threads)
 {
-    solve_work w = {s, out, solve, ctx, 0};
+    pendular_scene_result *out = w->out;
     long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
     size_t want = out->n_pairs / SOLVE_BLOCK + 1;
     size_t n = threads > 0 ? (size_t)threads : ncpu > 1 ? (size_t)ncpu : 1;
@@ -764,10 +767,26 @@ int pendular_scene_solve_all(const pendular_scene *s, pendular_scene_result *out
     pthread_t th[SOLVE_MAX_THREADS];
     size_t started = 0;
     for (size_t i = 1; i < n; i++) /* a thread that cannot start leaves its share to us */
-        if (pthread_create(&th[started], NULL, solve_blocks, &w) == 0) started++;
-    solve_blocks(&w);
+        if (pthread_create(&th[started], NULL, solve_blocks, w) == 0) started++;
+    solve_blocks(w);
     for (size_t i = 0; i < started; i++) pthread_join(th[i], NULL);
     return (int)started + 1;
+}
+
+/* pendular_scene_solve_all: see pendular_scene.h. */
+int pendular_scene_solve_all(const pendular_scene *s, pendular_scene_result *out, int threads,
+                             pendular_bridge_solver solve, void *ctx)
+{
+    solve_work w = {s, out, NULL, solve, ctx, 0};
+    return run_blocks(&w, threads);
+}
+
+/* pendular_scene_solve_blocks: see pendular_scene.h. */
+int pendular_scene_solve_blocks(pendular_scene_result *out, int threads,
+                                pendular_scene_block_fn block, void *ctx)
+{
+    solve_work w = {NULL, out, block, NULL, ctx, 0};
+    return run_blocks(&w, threads);
 }
 
 /* pair_failure: out->error for the failed pair k (solved again, on this

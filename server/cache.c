@@ -26,10 +26,13 @@
 #define PD_STR2(x) #x
 #define PD_STR(x) PD_STR2(x)
 
-/* Pending puts; beyond this they are dropped.  16384: ~0.3 s of misses at
- * the benchmark's rate (4096 dropped a few thousand when a checkpoint held
- * the writer up). */
-#define QUEUE_CAP 16384
+/* Pending puts; beyond this they are dropped (a scene's wait for room,
+ * pd_cache_put_wait).  16384 was ~0.3 s of /force misses at the HTTP
+ * benchmark's rate (4096 dropped a few thousand when a checkpoint held the
+ * writer up); 65536 holds the ~40 000 misses of make bench's 10^5-sphere
+ * scene, so its solve does not wait for the writer (first request's solve
+ * 0.38 -> 0.26 s).  48 bytes a slot, 3 MiB. */
+#define QUEUE_CAP 65536
 #define INS_ROWS 16 /* rows per INSERT statement in a full group */
 /* The writer lets puts gather for 10 ms: at ~25k misses/s that is ~250 rows
  * per transaction; with 2 ms the writer thread cost 4.1 us of CPU per miss
@@ -610,15 +613,11 @@ static reader *my_reader(pd_cache *c)
     return &c->readers[idx % c->cfg.nreaders];
 }
 
-/* db_get: read row id; a hit only if its key is key (kl bytes), so a hash
- * collision is a miss.  Returns 1 on a hit (value copied out and kept in
- * the recently-hit map). */
-static int db_get(pd_cache *c, int64_t id, const char *key, size_t kl, uint64_t h, void **blob,
-                  size_t *len)
+/* db_get_locked: db_get on reader r, whose mutex the caller holds. */
+static int db_get_locked(pd_cache *c, reader *r, int64_t id, const char *key, size_t kl,
+                         uint64_t h, void **blob, size_t *len)
 {
-    reader *r = my_reader(c);
     int found = 0;
-    pthread_mutex_lock(&r->mu);
     sqlite3_bind_int64(r->sel, 1, id);
     int rc = sqlite3_step(r->sel);
     if (rc == SQLITE_ROW) {
@@ -638,6 +637,18 @@ static int db_get(pd_cache *c, int64_t id, const char *key, size_t kl, uint64_t 
         log_runtime_error(c, r->db, "SELECT");
     }
     sqlite3_reset(r->sel);
+    return found;
+}
+
+/* db_get: read row id; a hit only if its key is key (kl bytes), so a hash
+ * collision is a miss.  Returns 1 on a hit (value copied out and kept in
+ * the recently-hit map). */
+static int db_get(pd_cache *c, int64_t id, const char *key, size_t kl, uint64_t h, void **blob,
+                  size_t *len)
+{
+    reader *r = my_reader(c);
+    pthread_mutex_lock(&r->mu);
+    int found = db_get_locked(c, r, id, key, kl, h, blob, len);
     pthread_mutex_unlock(&r->mu);
     return found;
 }
@@ -657,6 +668,65 @@ static int lookup(pd_cache *c, const char *key, void **blob, size_t *len)
     }
     return pd_hot_get(c->hot, key, kl, h, blob, len) || db_get(c, id, key, kl, h, blob, len) ||
            queue_get(c, key, h, blob, len); /* a hash collision with a queued key */
+}
+
+/* pd_cache_get_many: see cache.h.  The keys found in memory (the queue,
+ * the recently-hit map) are served first; the rest are read from SQLite
+ * on this thread's reader in ONE read transaction: a statement outside one
+ * takes and drops the WAL read lock (fcntl calls) for itself, which was
+ * most of a scene's cost per bridge.  A row committed before its id was
+ * indexed is in the transaction's snapshot (see the ordering argument at
+ * the top), so batching changes no answer. */
+void pd_cache_get_many(pd_cache *c, size_t n, const char *const *keys, void **blob, size_t *len,
+                       int *hit)
+{
+    size_t in_db = 0;
+    for (size_t i = 0; i < n; i++) {
+        blob[i] = NULL;
+        len[i] = 0;
+        hit[i] = 0;
+        if (!keys[i]) continue;
+        size_t kl = strlen(keys[i]);
+        uint64_t h = pd_key_hash(keys[i], kl);
+        int64_t id;
+        if (!pd_index_lookup(c->index, h, &id)) continue;
+        if (id == 0) {
+            if (queue_get(c, keys[i], h, &blob[i], &len[i])) {
+                hit[i] = 1;
+                continue;
+            }
+            pd_index_lookup(c->index, h, &id);
+            if (id == 0) continue;
+        }
+        if (pd_hot_get(c->hot, keys[i], kl, h, &blob[i], &len[i])) hit[i] = 1;
+        else hit[i] = -1, in_db++; /* -1: read below */
+    }
+    if (in_db) {
+        reader *r = my_reader(c);
+        pthread_mutex_lock(&r->mu);
+        int txn = sqlite3_exec(r->db, "BEGIN", NULL, NULL, NULL) == SQLITE_OK;
+        for (size_t i = 0; i < n; i++) {
+            if (hit[i] != -1) continue;
+            size_t kl = strlen(keys[i]);
+            uint64_t h = pd_key_hash(keys[i], kl);
+            int64_t id;
+            hit[i] = pd_index_lookup(c->index, h, &id) && id != 0 &&
+                             db_get_locked(c, r, id, keys[i], kl, h, &blob[i], &len[i])
+                         ? 1
+                         : -2; /* -2: not the row of its hash */
+        }
+        if (txn) sqlite3_exec(r->db, "COMMIT", NULL, NULL, NULL);
+        pthread_mutex_unlock(&r->mu);
+    }
+    size_t found = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (hit[i] == -2) /* a hash collision with a queued key */
+            hit[i] = queue_get(c, keys[i], pd_key_hash(keys[i], strlen(keys[i])), &blob[i],
+                               &len[i]);
+        found += hit[i] == 1;
+    }
+    atomic_fetch_add(&c->found, found);
+    atomic_fetch_add(&c->missed, n - found);
 }
 
 /* pd_cache_get: see cache.h. */

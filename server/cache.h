@@ -80,6 +80,14 @@ int pd_cache_get(pd_cache *c, const char *key, void **blob, size_t *len);
  * miss instead of a hit.  Thread-safe. */
 void pd_cache_reject(pd_cache *c, const char *key);
 
+/* pd_cache_get_many: pd_cache_get of n keys at once (a NULL key is a miss
+ * and counted as one): hit[i] is 1 with a malloc'd copy of the value in
+ * blob[i] (caller frees) and its length in len[i], else 0 with blob[i]
+ * NULL.  Those not in memory are read in one SQLite read transaction.
+ * Thread-safe. */
+void pd_cache_get_many(pd_cache *c, size_t n, const char *const *keys, void **blob, size_t *len,
+                       int *hit);
+
 /* pd_cache_put: queue (key, value) for storage; both are copied.  Never
  * blocks on SQLite unless durable (then waits, at most 10 s, for the
  * commit).  Thread-safe. */

@@ -5,7 +5,9 @@
  * ctx->scene_max_particles particles), the pairs are found by the library's
  * cell grid, and every bridge is solved through the daemon's one solve path
  * (solve.h: canonical form, key, cache, solve, rescale) plus the library's
- * effects, on all online cores.  The reply is the library's scene writer
+ * effects, on all online cores, in the library's blocks of 256 pairs whose
+ * cache lookups are made at once (solve.h's batch: one SQLite read
+ * transaction a block instead of one a bridge).  The reply is the library's scene writer
  * (as `pendular scene` prints it): JSON, or the bridges as CSV with
  * Accept: text/csv.  Like /force, the daemon solves the canonical (12-digit)
  * form of each bridge, so its numbers equal the CLI's where that rounding
@@ -20,6 +22,19 @@
 #include "pendular_scene.h"
 #include "solve.h"
 
+/* as_request: the bridge (c, d, o) as a /force request into *in. */
+static void as_request(pendular_input *in, const pendular_case *c, const pendular_dynamics *d,
+                       const pendular_options *o)
+{
+    pendular_input_init(in, PENDULAR_FOR_FORCE);
+    pendular_options def = in->o; /* the names the key spells for defaults */
+    in->c = *c;
+    in->d = *d;
+    in->o = *o;
+    if (!in->o.model) in->o.model = def.model;
+    if (!in->o.rupture) in->o.rupture = def.rupture;
+}
+
 /* daemon_bridge: a pendular_bridge_solver through the daemon's solve path:
  * the bridge as a /force request (canonical, cached), then the effects. */
 static pendular_status daemon_bridge(void *arg, const pendular_case *c, const pendular_dynamics *d,
@@ -27,15 +42,65 @@ static pendular_status daemon_bridge(void *arg, const pendular_case *c, const pe
 {
     const pd_context *ctx = arg;
     pendular_input in;
-    pendular_input_init(&in, PENDULAR_FOR_FORCE);
-    pendular_options def = in.o; /* the names the key spells for defaults */
-    in.c = *c;
-    in.d = *d;
-    in.o = *o;
-    if (!in.o.model) in.o.model = def.model;
-    if (!in.o.rupture) in.o.rupture = def.rupture;
+    as_request(&in, c, d, o);
     pendular_error e;
     return pd_solve_force_status(ctx, &in, out, cached, &e);
+}
+
+/* A block of a scene's pairs on one thread: the batch of its requests. */
+typedef struct {
+    const pd_context *ctx;
+    pd_force_batch *batch;
+} block_run;
+
+/* collect_bridge: a pendular_bridge_solver that only adds the bridge's
+ * request to the batch (its result is overwritten by serve_bridge's). */
+static pendular_status collect_bridge(void *arg, const pendular_case *c, const pendular_dynamics *d,
+                                      const pendular_options *o, pendular_result *out, int *cached)
+{
+    block_run *br = arg;
+    pendular_input in;
+    as_request(&in, c, d, o);
+    pd_batch_add(br->batch, br->ctx, &in);
+    memset(out, 0, sizeof *out);
+    *cached = 0;
+    return PENDULAR_OK;
+}
+
+/* serve_bridge: a pendular_bridge_solver answering from the batch's lookup
+ * (pd_batch_solve: bit for bit daemon_bridge's answer). */
+static pendular_status serve_bridge(void *arg, const pendular_case *c, const pendular_dynamics *d,
+                                    const pendular_options *o, pendular_result *out, int *cached)
+{
+    block_run *br = arg;
+    pendular_input in;
+    as_request(&in, c, d, o);
+    pendular_error e;
+    return pd_batch_solve(br->batch, br->ctx, &in, out, cached, &e);
+}
+
+/* Every block of one scene. */
+typedef struct {
+    const pd_context *ctx;
+    const pendular_scene *s;
+    pendular_scene_result *r;
+} scene_run;
+
+/* solve_block: pairs [begin, end) of the scene: their requests collected,
+ * looked up in the cache at once, then each served from that lookup (a
+ * miss solved and stored); without memory for a batch, bridge by bridge. */
+static void solve_block(void *arg, size_t begin, size_t end)
+{
+    const scene_run *sr = arg;
+    block_run br = {sr->ctx, pd_batch_new(end - begin)};
+    if (!br.batch) {
+        pendular_scene_solve(sr->s, sr->r, begin, end, daemon_bridge, (void *)(uintptr_t)sr->ctx);
+        return;
+    }
+    pendular_scene_solve(sr->s, sr->r, begin, end, collect_bridge, &br);
+    pd_batch_lookup(br.batch, sr->ctx);
+    pendular_scene_solve(sr->s, sr->r, begin, end, serve_bridge, &br);
+    pd_batch_free(br.batch);
 }
 
 /* wants_csv: 1 if the Accept header asks for text/csv. */
@@ -66,7 +131,8 @@ void pd_handle_scene(const pd_context *ctx, const pd_request *req, pd_reply *out
         pd_reply_lib_error(out, &r.error, NULL);
         goto done;
     }
-    pendular_scene_solve_all(&in.scene, &r, 0, daemon_bridge, (void *)(uintptr_t)ctx);
+    scene_run sr = {ctx, &in.scene, &r};
+    pendular_scene_solve_blocks(&r, 0, solve_block, &sr);
     if (pendular_scene_finish(&in.scene, &r, daemon_bridge, (void *)(uintptr_t)ctx) != PENDULAR_OK) {
         pd_reply_lib_error(out, &r.error, NULL);
         goto done;

@@ -34,6 +34,34 @@ int pd_solve_force(const pd_context *ctx, const pendular_input *in, pendular_res
 pendular_status pd_solve_force_status(const pd_context *ctx, const pendular_input *in,
                                       pendular_result *res, int *cached, pendular_error *e);
 
+/* A batch of force requests whose cache lookups are made at once (a scene's
+ * block of bridges): pd_batch_add each request (its canonical form and
+ * key), pd_batch_lookup once (pd_cache_get_many: one read transaction),
+ * then pd_batch_solve each request again in the same order.  The answers
+ * are pd_solve_force_status's, bit for bit: a hit is the same decode and
+ * rescale, a miss the same solve and store. */
+typedef struct pd_force_batch pd_force_batch;
+
+/* pd_batch_new: an empty batch of at most cap requests; NULL without
+ * memory.  pd_batch_free frees it (NULL: no-op). */
+pd_force_batch *pd_batch_new(size_t cap);
+void pd_batch_free(pd_force_batch *b);
+
+/* pd_batch_reset: empty b for the next block (frees the values found). */
+void pd_batch_reset(pd_force_batch *b);
+
+/* pd_batch_add: append request in (copied; ignored when b is full). */
+void pd_batch_add(pd_force_batch *b, const pd_context *ctx, const pendular_input *in);
+
+/* pd_batch_lookup: look every added request's key up in ctx's cache. */
+void pd_batch_lookup(pd_force_batch *b, const pd_context *ctx);
+
+/* pd_batch_solve: pd_solve_force_status of in, served from the next added
+ * request's lookup when in is that request (byte for byte), else through
+ * the whole path. */
+pendular_status pd_batch_solve(pd_force_batch *b, const pd_context *ctx, const pendular_input *in,
+                               pendular_result *res, int *cached, pendular_error *e);
+
 /* pd_solve_nforce_status: one level down, for a caller that has its own
  * normalised case: the normalised result of the canonical nc under in's
  * options (in supplies the options and any keyed fields; its case is not

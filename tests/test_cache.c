@@ -311,7 +311,7 @@ static void test_durable(void **state)
     remove_sqlite(p);
 }
 
-/* test_put_wait: more puts than the queue holds (16384) in one burst, as a
+/* test_put_wait: more puts than the queue holds (65536) in one burst, as a
  * scene's misses come: pd_cache_put_wait waits for room, so every one is
  * stored (none dropped) and found again with its value. */
 static void test_put_wait(void **state)
@@ -321,7 +321,7 @@ static void test_put_wait(void **state)
     tmp_path(p, sizeof p, "putwait");
     pd_cache *c = pd_cache_open(p, 1);
     assert_non_null(c);
-    enum { N = 20000 };
+    enum { N = 70000 };
     for (int i = 0; i < N; i++) {
         snprintf(k, sizeof k, "w-%d", i);
         snprintf(v, sizeof v, "v%d", 7 * i);

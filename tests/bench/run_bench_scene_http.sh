@@ -6,8 +6,8 @@
 # then a daemon on an ephemeral loopback port with a fresh cache in a
 # temporary directory gets the same document twice: the first request (every
 # bridge a miss) and its repeat (every bridge should be a cache hit), each
-# timed by curl (wall time, upload and reply included), with the reply's
-# counts.  Needs curl.
+# timed by curl (wall time, upload and reply included) and by the daemon
+# (the reply's time_seconds: parse, search, solve, write), with its counts.  Needs curl.
 set -eu
 B=${1:-build}
 command -v curl >/dev/null || { echo "bench scene-http: curl is not installed" >&2; exit 1; }
@@ -27,6 +27,7 @@ for run in first repeat; do
     t=$(curl -s -o "$TMP/reply" -w '%{time_total}' -H 'Content-Type: application/json' \
         --data-binary @"$TMP/scene.json" "http://127.0.0.1:$PORT/scene")
     counts=$(grep -o '"counts":{[^}]*}' "$TMP/reply" || echo "no counts: $(head -c 200 "$TMP/reply")")
-    printf 'daemon %-6s %s s  %s\n' "$run" "$t" "$counts"
+    handler=$(grep -o '"time_seconds":[0-9.e+-]*' "$TMP/reply" | cut -d: -f2)
+    printf 'daemon %-6s %s s (handler %s s)  %s\n' "$run" "$t" "$handler" "$counts"
 done
 echo "daemon cache: $(curl -s "http://127.0.0.1:$PORT/metrics" | grep -E '^pendulard_cache_(hits|misses|stored|dropped)_total' | tr '\n' ' ')"
