@@ -613,9 +613,10 @@ static reader *my_reader(pd_cache *c)
     return &c->readers[idx % c->cfg.nreaders];
 }
 
-/* db_get_locked: db_get on reader r, whose mutex the caller holds. */
+/* db_get_locked: db_get on reader r, whose mutex the caller holds; the
+ * value is kept in the recently-hit map only when keep is set. */
 static int db_get_locked(pd_cache *c, reader *r, int64_t id, const char *key, size_t kl,
-                         uint64_t h, void **blob, size_t *len)
+                         uint64_t h, void **blob, size_t *len, int keep)
 {
     int found = 0;
     sqlite3_bind_int64(r->sel, 1, id);
@@ -630,7 +631,7 @@ static int db_get_locked(pd_cache *c, reader *r, int64_t id, const char *key, si
             if (*blob) {
                 *len = n;
                 found = 1;
-                pd_hot_put(c->hot, key, kl, h, v, n);
+                if (keep) pd_hot_put(c->hot, key, kl, h, v, n);
             }
         }
     } else if (rc != SQLITE_DONE) {
@@ -648,7 +649,7 @@ static int db_get(pd_cache *c, int64_t id, const char *key, size_t kl, uint64_t 
 {
     reader *r = my_reader(c);
     pthread_mutex_lock(&r->mu);
-    int found = db_get_locked(c, r, id, key, kl, h, blob, len);
+    int found = db_get_locked(c, r, id, key, kl, h, blob, len, 1);
     pthread_mutex_unlock(&r->mu);
     return found;
 }
@@ -676,7 +677,9 @@ static int lookup(pd_cache *c, const char *key, void **blob, size_t *len)
  * takes and drops the WAL read lock (fcntl calls) for itself, which was
  * most of a scene's cost per bridge.  A row committed before its id was
  * indexed is in the transaction's snapshot (see the ordering argument at
- * the top), so batching changes no answer. */
+ * the top), so batching changes no answer.  What it reads is not put in
+ * the recently-hit map: a scene's tens of thousands of keys would evict
+ * every hot /force key from its 2048 slots (and each put costs a malloc). */
 void pd_cache_get_many(pd_cache *c, size_t n, const char *const *keys, void **blob, size_t *len,
                        int *hit)
 {
@@ -711,7 +714,7 @@ void pd_cache_get_many(pd_cache *c, size_t n, const char *const *keys, void **bl
             uint64_t h = pd_key_hash(keys[i], kl);
             int64_t id;
             hit[i] = pd_index_lookup(c->index, h, &id) && id != 0 &&
-                             db_get_locked(c, r, id, keys[i], kl, h, &blob[i], &len[i])
+                             db_get_locked(c, r, id, keys[i], kl, h, &blob[i], &len[i], 0)
                          ? 1
                          : -2; /* -2: not the row of its hash */
         }

@@ -147,7 +147,7 @@ static pendular_status force_status(const pd_context *ctx, const pendular_input 
                                     unsigned flags)
 {
     pendular_ncase nc;
-    pendular_nresult nr;
+    pendular_nresult nr = {0}; /* read only on success (cppcheck cannot tell) */
     double d_min, d_max;
     int swapped;
     memset(e, 0, sizeof *e);
@@ -288,7 +288,7 @@ pendular_status pd_batch_solve(pd_force_batch *b, const pd_context *ctx, const p
         return force_status(ctx, in, res, cached, e, WAIT_ROOM);
     memset(e, 0, sizeof *e);
     *cached = 0;
-    pendular_nresult nr;
+    pendular_nresult nr = {0};
     if (it->blob) {
         int bad = pendular_nresult_decode(it->blob, it->len, &nr);
         if (!bad) {
