@@ -671,6 +671,20 @@ static int lookup(pd_cache *c, const char *key, void **blob, size_t *len)
            queue_get(c, key, h, blob, len); /* a hash collision with a queued key */
 }
 
+/* free_reader: a reader connection, locked: this thread's if it is free,
+ * else any free one (a scene's threads are new on each request, so their
+ * round-robin readers can coincide with another thread's for a whole
+ * batch), else this thread's once it is. */
+static reader *free_reader(pd_cache *c)
+{
+    reader *mine = my_reader(c);
+    if (pthread_mutex_trylock(&mine->mu) == 0) return mine;
+    for (int i = 0; i < c->cfg.nreaders; i++)
+        if (pthread_mutex_trylock(&c->readers[i].mu) == 0) return &c->readers[i];
+    pthread_mutex_lock(&mine->mu);
+    return mine;
+}
+
 /* pd_cache_get_many: see cache.h.  The keys found in memory (the queue,
  * the recently-hit map) are served first; the rest are read from SQLite
  * on this thread's reader in ONE read transaction: a statement outside one
@@ -705,8 +719,7 @@ void pd_cache_get_many(pd_cache *c, size_t n, const char *const *keys, void **bl
         else hit[i] = -1, in_db++; /* -1: read below */
     }
     if (in_db) {
-        reader *r = my_reader(c);
-        pthread_mutex_lock(&r->mu);
+        reader *r = free_reader(c);
         int txn = sqlite3_exec(r->db, "BEGIN", NULL, NULL, NULL) == SQLITE_OK;
         for (size_t i = 0; i < n; i++) {
             if (hit[i] != -1) continue;

@@ -22,11 +22,14 @@
 #include "pendular_scene.h"
 #include "solve.h"
 
-/* as_request: the bridge (c, d, o) as a /force request into *in. */
-static void as_request(pendular_input *in, const pendular_case *c, const pendular_dynamics *d,
-                       const pendular_options *o)
+/* as_request: the bridge (c, d, o) as a /force request into *in, from
+ * base, an input that pendular_input_init made for PENDULAR_FOR_FORCE
+ * (NULL: made here; a scene's blocks make it once). */
+static void as_request(pendular_input *in, const pendular_input *base, const pendular_case *c,
+                       const pendular_dynamics *d, const pendular_options *o)
 {
-    pendular_input_init(in, PENDULAR_FOR_FORCE);
+    if (base) *in = *base;
+    else pendular_input_init(in, PENDULAR_FOR_FORCE);
     pendular_options def = in->o; /* the names the key spells for defaults */
     in->c = *c;
     in->d = *d;
@@ -42,7 +45,7 @@ static pendular_status daemon_bridge(void *arg, const pendular_case *c, const pe
 {
     const pd_context *ctx = arg;
     pendular_input in;
-    as_request(&in, c, d, o);
+    as_request(&in, NULL, c, d, o);
     pendular_error e;
     return pd_solve_force_status(ctx, &in, out, cached, &e);
 }
@@ -50,6 +53,7 @@ static pendular_status daemon_bridge(void *arg, const pendular_case *c, const pe
 /* A block of a scene's pairs on one thread: the batch of its requests. */
 typedef struct {
     const pd_context *ctx;
+    const pendular_input *base; /* as_request's */
     pd_force_batch *batch;
 } block_run;
 
@@ -60,7 +64,7 @@ static pendular_status collect_bridge(void *arg, const pendular_case *c, const p
 {
     block_run *br = arg;
     pendular_input in;
-    as_request(&in, c, d, o);
+    as_request(&in, br->base, c, d, o);
     pd_batch_add(br->batch, br->ctx, &in);
     memset(out, 0, sizeof *out);
     *cached = 0;
@@ -74,7 +78,7 @@ static pendular_status serve_bridge(void *arg, const pendular_case *c, const pen
 {
     block_run *br = arg;
     pendular_input in;
-    as_request(&in, c, d, o);
+    as_request(&in, br->base, c, d, o);
     pendular_error e;
     return pd_batch_solve(br->batch, br->ctx, &in, out, cached, &e);
 }
@@ -84,6 +88,7 @@ typedef struct {
     const pd_context *ctx;
     const pendular_scene *s;
     pendular_scene_result *r;
+    pendular_input base; /* pendular_input_init's, for as_request */
 } scene_run;
 
 /* solve_block: pairs [begin, end) of the scene: their requests collected,
@@ -92,7 +97,7 @@ typedef struct {
 static void solve_block(void *arg, size_t begin, size_t end)
 {
     const scene_run *sr = arg;
-    block_run br = {sr->ctx, pd_batch_new(end - begin)};
+    block_run br = {sr->ctx, &sr->base, pd_batch_new(end - begin)};
     if (!br.batch) {
         pendular_scene_solve(sr->s, sr->r, begin, end, daemon_bridge, (void *)(uintptr_t)sr->ctx);
         return;
@@ -131,7 +136,8 @@ void pd_handle_scene(const pd_context *ctx, const pd_request *req, pd_reply *out
         pd_reply_lib_error(out, &r.error, NULL);
         goto done;
     }
-    scene_run sr = {ctx, &in.scene, &r};
+    scene_run sr = {ctx, &in.scene, &r, {0}};
+    pendular_input_init(&sr.base, PENDULAR_FOR_FORCE);
     pendular_scene_solve_blocks(&r, 0, solve_block, &sr);
     if (pendular_scene_finish(&in.scene, &r, daemon_bridge, (void *)(uintptr_t)ctx) != PENDULAR_OK) {
         pd_reply_lib_error(out, &r.error, NULL);

@@ -201,9 +201,9 @@ static int run_once(const char *doc, size_t len, const char *model, int nthreads
     return st || !body ? -1 : 0;
 }
 
-/* write_doc: the scene document into path, then one library run of it
- * (toroidal: parse, search, solve, write, as POST /scene does them) for
- * run_bench_scene_http.sh to compare the daemon with.  0 or 1. */
+/* write_doc: the scene document into path, then the library's run of it
+ * (toroidal: parse, search, solve, write, as POST /scene does them; best of
+ * 3) for run_bench_scene_http.sh to compare the daemon with.  0 or 1. */
 static int write_doc(const char *path, const char *doc, size_t len, int nthreads)
 {
     FILE *f = fopen(path, "wb");
@@ -211,9 +211,13 @@ static int write_doc(const char *path, const char *doc, size_t len, int nthreads
         fprintf(stderr, "bench scene: cannot write %s\n", path);
         return 1;
     }
-    timing t;
-    if (run_once(doc, len, "toroidal", nthreads, &t)) return 1;
-    printf("library     %zu bridges, %d threads: total %.3f s (parse %.3f, search %.3f, "
+    timing t, best = {0};
+    for (int rep = 0; rep < 3; rep++) {
+        if (run_once(doc, len, "toroidal", nthreads, &t)) return 1;
+        if (rep == 0 || t.total < best.total) best = t;
+    }
+    t = best;
+    printf("library (best of 3) %zu bridges, %d threads: total %.3f s (parse %.3f, search %.3f, "
            "solve %.3f, write %.3f)\n",
            t.bridges, t.threads, t.total, t.parse, t.search, t.solve, t.write);
     return 0;
