@@ -109,7 +109,7 @@ paths:
                     centre_x: 0.0023929295888230357
                     centre_y: 0.0003663690412309537
                     model: toroidal
-                    error_bound: 0.0708
+                    error_bound: 0.0741
                     cached: false
                     normalised:
                       radius_ratio: 0.666946661067
@@ -140,7 +140,7 @@ paths:
                     centre_x: 1.909406483923588e-05
                     centre_y: 1.4022826097630412e-06
                     model: toroidal-newton
-                    error_bound: 0.0698
+                    error_bound: 0.0608
                     cached: false
                     normalised:
                       radius_ratio: 0.542857142857

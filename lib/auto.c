@@ -167,9 +167,10 @@ int pendular_auto_region_q(const pendular_ncase *nc, const float *q)
         return (((box * 3 + it) * 2 + id) * 2 + iv) * 6 + is;
     }
     int it = tm < 90 ? 0 : tm < 130 ? 1 : 2;
+    int id = fabs(ta - tb) >= 60;
     int ir = r >= 0.1;
     iv += v > 0.098;
-    return AUTO_NCORE + ((it * 2 + ir) * 3 + iv) * 6 + is;
+    return AUTO_NCORE + (((it * 2 + id) * 2 + ir) * 3 + iv) * 6 + is;
 }
 
 /* pendular_auto_region: see auto.h. */

@@ -19,6 +19,8 @@
  *         in the last bin only young-laplace has a bound (auto.c);
  * and the rest, the WIDE domain, AUTO_NWIDE regions after them, by
  *   tmax  max(theta_a, theta_b) in [0,90), [90,130), [130,170);
+ *   tdif  |theta_a - theta_b| below 60 deg or not (a wetting sphere facing
+ *         a non-wetting one: the limit is much nearer than Lian's);
  *   rad   r below 0.1 or not;
  *   vol   V* / r^3 below 1e-4, up to 0.098, above;
  *   sep   as above, D Lian's rupture distance.
@@ -49,7 +51,7 @@
 #include "pendular.h"
 
 #define AUTO_NCORE (2 * 3 * 2 * 2 * 6)
-#define AUTO_NWIDE (3 * 2 * 3 * 6)
+#define AUTO_NWIDE (3 * 2 * 2 * 3 * 6)
 #define AUTO_OUTSIDE (AUTO_NCORE + AUTO_NWIDE)
 #define AUTO_NREGION (AUTO_OUTSIDE + 1)
 #define AUTO_NMODEL 6

@@ -4,10 +4,11 @@
  * tests/autocases.h, the bounds were fitted on seed 1) auto at max_error =
  * 0.1, 0.01, 1e-3 and 1e-6 is within max_error of young-laplace in every
  * case it answers, never gives a force where young-laplace has no stable
- * bridge, and answers most cases; a few of the file's references are
- * recomputed (the file is current); the chosen model is the same for the
- * swapped and the rescaled case; the option's bounds and auto's refusal of
- * a tolerance; the shipped limit table is ylt_limit_of's.
+ * bridge, and answers most cases; the file's references where young-laplace
+ * did not converge and a few others are recomputed (the file is current);
+ * the chosen model is the same for the swapped and the rescaled case; the
+ * option's bounds and auto's refusal of a tolerance; the shipped limit
+ * table is ylt_limit_of's.
  */
 #include "testutil.h"
 
@@ -63,10 +64,26 @@ static int solved(const pendular_ncase *nc, const pendular_options *o, double *f
     return (int)st;
 }
 
-/* The file is what young-laplace gives today: NRECOMPUTE of its cases
- * (spread over the file by a fixed stride), the reference (1e-10) and the
- * default-tolerance solve recomputed, the same status and the force to
- * 1e-9.  The first cases are also drawn again from tests/autocases.h. */
+/* recompute_matches: 1 if young-laplace gives today what line c of the file
+ * says (the same status and the force to 1e-9, at 1e-10 and, where the
+ * reference converged, at the default tolerance). */
+static int recompute_matches(const ref_case *c)
+{
+    pendular_options ref = pendular_options_default(), yl = pendular_options_default();
+    double fr, fy;
+    ref.model = yl.model = "young-laplace";
+    ref.tolerance = 1e-10;
+    if (solved(&c->nc, &ref, &fr) != c->ref_status || !(rel_diff(fr, c->ref_force) <= 1e-9))
+        return 0;
+    if (c->ref_status != PENDULAR_OK && c->ref_status != PENDULAR_ENOBRIDGE) return 1;
+    return solved(&c->nc, &yl, &fy) == c->yl_status && rel_diff(fy, c->yl_force) <= 1e-9;
+}
+
+/* The file is what young-laplace gives today: every line where the
+ * reference did not converge (where work on young-laplace's robustness
+ * shows first; they fail fast) and NRECOMPUTE / 2 lines of each other
+ * status (a bridge, none), spread over the file, recomputed; and every
+ * case is drawn again from tests/autocases.h. */
 static void test_refs_current(void **state)
 {
     (void)state;
@@ -74,26 +91,28 @@ static void test_refs_current(void **state)
     int n = read_refs(cs, NREF);
     assert_int_equal(n, NREF);
     unsigned long long seed = autocase_seed(3);
-    for (int i = 0; i < 20; i++) {
+    for (int i = 0; i < NREF; i++) {
         pendular_ncase nc = autocase_draw(&seed);
-        assert_true(memcmp(&nc, &cs[i].nc, sizeof nc) == 0);
+        if (memcmp(&nc, &cs[i].nc, sizeof nc) != 0)
+            fail_msg("tests/data/auto_refs.csv's case %d is not tests/autocases.h's draw today "
+                     "(the distribution, or the young-laplace-table's limit it uses, changed): "
+                     "regenerate it with make autorefs",
+                     i);
     }
-    pendular_options ref = pendular_options_default(), yl = pendular_options_default();
-    ref.model = yl.model = "young-laplace";
-    ref.tolerance = 1e-10;
-    for (int k = 0; k < NRECOMPUTE; k++) {
-        const ref_case *c = &cs[(k * 1777 + 13) % NREF];
-        double fr, fy;
-        int sr = solved(&c->nc, &ref, &fr), sy = solved(&c->nc, &yl, &fy);
-        if (sr != c->ref_status || !(rel_diff(fr, c->ref_force) <= 1e-9) ||
-            (c->ref_status <= PENDULAR_ENOBRIDGE &&
-             (sy != c->yl_status || !(rel_diff(fy, c->yl_force) <= 1e-9))))
-            fail_msg("tests/data/auto_refs.csv is not what young-laplace gives today (case %d: "
-                     "status %d/%d force %.17g/%.17g, default %d/%d %.17g/%.17g): regenerate "
-                     "it with make autorefs",
-                     (k * 1777 + 13) % NREF, sr, c->ref_status, fr, c->ref_force, sy,
-                     c->yl_status, fy, c->yl_force);
+    int picked[2] = {0, 0}, failed = 0;
+    for (int j = 0; j < NREF; j++) {
+        int i = (j * 1777 + 13) % NREF, st = cs[i].ref_status;
+        int k = st == PENDULAR_OK ? 0 : st == PENDULAR_ENOBRIDGE ? 1 : -1;
+        if (k >= 0 && picked[k] >= NRECOMPUTE / 2) continue;
+        if (k >= 0) picked[k]++;
+        else failed++;
+        if (!recompute_matches(&cs[i]))
+            fail_msg("tests/data/auto_refs.csv is not what young-laplace gives today (its "
+                     "case %d, reference status %d): regenerate it with make autorefs",
+                     i, cs[i].ref_status);
     }
+    print_message("recomputed %d lines with a reference and %d without (young-laplace did not "
+                  "converge)\n", picked[0] + picked[1], failed);
 }
 
 /* On the NREF cases of the file, at each max_error: where auto answers it
