@@ -861,19 +861,19 @@ components:
           maximum: 1
         contact_angle_receding:
           type: number
-          description: "Receding contact angle on both spheres, degrees, 0 <= theta < 90, used when motion is \"retract\" (hysteresis). Give this OR contact_angle_receding_a / _b."
+          description: "Receding contact angle on both spheres, degrees, 0 <= theta < 180, used when motion is \"retract\" (hysteresis). Give this OR contact_angle_receding_a / _b."
           minimum: 0
-          exclusiveMaximum: 90
+          exclusiveMaximum: 180
         contact_angle_receding_a:
           type: number
-          description: "Receding contact angle on sphere a, degrees, 0 <= theta < 90; used when motion is \"retract\" (hysteresis). Omitted or -1: the contact angle."
+          description: "Receding contact angle on sphere a, degrees, 0 <= theta < 180; used when motion is \"retract\" (hysteresis). Omitted or -1: the contact angle."
           minimum: 0
-          exclusiveMaximum: 90
+          exclusiveMaximum: 180
         contact_angle_receding_b:
           type: number
-          description: "Receding contact angle on sphere b, degrees, 0 <= theta < 90; used when motion is \"retract\" (hysteresis). Omitted or -1: the contact angle."
+          description: "Receding contact angle on sphere b, degrees, 0 <= theta < 180; used when motion is \"retract\" (hysteresis). Omitted or -1: the contact angle."
           minimum: 0
-          exclusiveMaximum: 90
+          exclusiveMaximum: 180
         motion:
           type: string
           enum:
@@ -1020,19 +1020,19 @@ components:
           description: "Point spacing. \"log\" with separation_min = 0 puts the first point at 0 and spaces the other points logarithmically from separation_max*1e-6."
         contact_angle_receding:
           type: number
-          description: "Receding contact angle on both spheres, degrees, 0 <= theta < 90, used when motion is \"retract\" (hysteresis). Give this OR contact_angle_receding_a / _b."
+          description: "Receding contact angle on both spheres, degrees, 0 <= theta < 180, used when motion is \"retract\" (hysteresis). Give this OR contact_angle_receding_a / _b."
           minimum: 0
-          exclusiveMaximum: 90
+          exclusiveMaximum: 180
         contact_angle_receding_a:
           type: number
-          description: "Receding contact angle on sphere a, degrees, 0 <= theta < 90; used when motion is \"retract\" (hysteresis). Omitted or -1: the contact angle."
+          description: "Receding contact angle on sphere a, degrees, 0 <= theta < 180; used when motion is \"retract\" (hysteresis). Omitted or -1: the contact angle."
           minimum: 0
-          exclusiveMaximum: 90
+          exclusiveMaximum: 180
         contact_angle_receding_b:
           type: number
-          description: "Receding contact angle on sphere b, degrees, 0 <= theta < 90; used when motion is \"retract\" (hysteresis). Omitted or -1: the contact angle."
+          description: "Receding contact angle on sphere b, degrees, 0 <= theta < 180; used when motion is \"retract\" (hysteresis). Omitted or -1: the contact angle."
           minimum: 0
-          exclusiveMaximum: 90
+          exclusiveMaximum: 180
         motion:
           type: string
           enum:
@@ -1439,7 +1439,7 @@ components:
           description: "Radius, m, in [1e-12, 1e12]."
         contact_angle:
           type: number
-          description: "Its contact angle (advancing), degrees, 0 <= theta < 90; omitted: the scene's contact_angle."
+          description: "Its contact angle (advancing), degrees, 0 <= theta < 180; omitted: the scene's contact_angle."
         contact_angle_receding:
           type: number
           description: "Its receding contact angle, degrees, used for separating pairs (hysteresis); omitted: the scene's."
@@ -1493,7 +1493,7 @@ components:
         contact_angle:
           type: number
           default: 0
-          description: "Default contact angle (advancing), degrees, 0 <= theta < 90."
+          description: "Default contact angle (advancing), degrees, 0 <= theta < 180."
         contact_angle_receding:
           type: number
           description: Default receding contact angle, degrees.

@@ -135,7 +135,7 @@ typedef enum { PENDULAR_BRIDGE_AT_CONTACT = 0, PENDULAR_BRIDGE_EXISTS = 1 } pend
 /* The inputs of the effects beyond the static bridge (pendular_force_moving).
  * pendular_dynamics_default() computes none of them. */
 typedef struct {
-    double contact_angle_receding_a; /* degrees, [0, 90); -1: the advancing angle */
+    double contact_angle_receding_a; /* degrees, [0, 180); -1: the advancing angle */
     double contact_angle_receding_b;
     int motion;                      /* a pendular_motion */
     double viscosity;                /* Pa s; 0: no viscous effect */

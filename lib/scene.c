@@ -51,10 +51,14 @@ static pendular_status no_memory(pendular_scene_result *out)
     return scene_fail(out, PENDULAR_EINVAL, NULL, "out of memory for the scene");
 }
 
-/* angle_ok: 0 <= t < 90 degrees (the library's domain). */
+/* angle_ok: t within the field table's contact_angle bounds, [0, 180)
+ * degrees (the same rule as /force; the models that cannot take an angle
+ * answer not_supported per bridge). */
 static int angle_ok(double t)
 {
-    return isfinite(t) && t >= 0.0 && t < 90.0;
+    static const char name[] = "contact_angle";
+    const pendular_field *f = pendular_field_find(name, sizeof name - 1);
+    return isfinite(t) && t >= f->min && t < f->max;
 }
 
 /* cmp_id: the order of pendular_scene_id by id, then index. */
@@ -101,10 +105,10 @@ static pendular_status validate_particles(const pendular_scene *s, pendular_scen
                               "the radius must be a finite number in [1e-12, 1e12] m");
         if (p->has_contact_angle && !angle_ok(p->contact_angle))
             return scene_fail(out, PENDULAR_EINVAL, element(out, "particles", i, "contact_angle"),
-                              "the contact angle must be in [0, 90) degrees");
+                              "the contact angle must be in [0, 180) degrees");
         if (p->has_contact_angle_receding && !angle_ok(p->contact_angle_receding))
             return scene_fail(out, PENDULAR_EINVAL, element(out, "particles", i, "contact_angle_receding"),
-                              "the receding contact angle must be in [0, 90) degrees");
+                              "the receding contact angle must be in [0, 180) degrees");
         if (s->has_velocities)
             for (int k = 0; k < 3; k++)
                 if (!isfinite(p->velocity[k]))
@@ -177,10 +181,10 @@ static pendular_status validate_scene(const pendular_scene *s, pendular_scene_re
                           "must be a finite number in [1e-12, 1e12] N/m");
     if (!angle_ok(s->contact_angle))
         return scene_fail(out, PENDULAR_EINVAL, "contact_angle",
-                          "must be in [0, 90) degrees");
+                          "must be in [0, 180) degrees");
     if (s->has_contact_angle_receding && !angle_ok(s->contact_angle_receding))
         return scene_fail(out, PENDULAR_EINVAL, "contact_angle_receding",
-                          "must be in [0, 90) degrees");
+                          "must be in [0, 180) degrees");
     if (s->motion != PENDULAR_MOTION_NONE && s->motion != PENDULAR_MOTION_APPROACH &&
         s->motion != PENDULAR_MOTION_RETRACT)
         return scene_fail(out, PENDULAR_EINVAL, "motion",

@@ -102,7 +102,7 @@ static void test_viscous(void **state)
     assert_int_equal(pendular_force_moving(&base, &d, NULL, &r), PENDULAR_EINVAL);
     assert_string_equal(r.error.field, "viscosity");
     d.viscosity = 0.1;
-    d.contact_angle_receding_a = 95;
+    d.contact_angle_receding_a = 180; /* [0, 180) */
     assert_int_equal(pendular_force_moving(&base, &d, NULL, &r), PENDULAR_EINVAL);
     assert_string_equal(r.error.field, "contact_angle_receding_a");
 }

@@ -153,6 +153,37 @@ static void test_against_brute_force(void **state)
     }
 }
 
+/* Hydrophobic particles (contact angles to 180, as /force takes them): a
+ * pair at 100/150 degrees is the toroidal model's force for that pair, bit
+ * for bit, and repulsive at contact (90/90 at contact: F* = -2 tan(psi/2));
+ * 180 is refused naming the particle's field. */
+static void test_hydrophobic(void **state)
+{
+    (void)state;
+    pendular_particle p[2] = {
+        {.id = 1, .position = {0, 0, 0}, .radius = 1e-3, .has_contact_angle = 1,
+         .contact_angle = 100},
+        {.id = 2, .position = {2e-3, 0, 0}, .radius = 1e-3, .has_contact_angle = 1,
+         .contact_angle = 150}};
+    pendular_scene_bridge b[1] = {{0, 1, 1e-10}};
+    pendular_scene s = base_scene(p, 2, 0);
+    s.bridges = b;
+    s.n_bridges = 1;
+    pendular_scene_result r;
+    run(&s, &r);
+    assert_int_equal(r.n_pairs, 1);
+    pendular_case c = {1e-3, 1e-3, 0, 1e-10, 100, 150, s.surface_tension};
+    pendular_result one;
+    assert_int_equal(pendular_force(&c, NULL, &one), PENDULAR_OK);
+    assert_true(r.pairs[0].force == one.force);
+    assert_true(one.force < 0);
+    pendular_scene_free(&r);
+    p[1].contact_angle = 180;
+    assert_int_equal(pendular_scene_run(&s, NULL, NULL, &r), PENDULAR_EINVAL);
+    assert_string_equal(r.error.field, "particles[1].contact_angle");
+    pendular_scene_free(&r);
+}
+
 /* The net force on a particle is the sum of its bridges' forces along the
  * centre lines: two bridges at right angles, computed by hand. */
 static void test_net_by_hand(void **state)
@@ -599,7 +630,7 @@ static void test_bad_scenes(void **state)
     expect_error(&s, PENDULAR_EINVAL, "particles[9].id");
     p[9].id = -5;
     p[2].has_contact_angle = 1;
-    p[2].contact_angle = 95;
+    p[2].contact_angle = 180; /* [0, 180) */
     expect_error(&s, PENDULAR_EINVAL, "particles[2].contact_angle");
     p[2].contact_angle = 20;
     s.has_velocities = 1;
@@ -695,6 +726,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_against_brute_force),
         cmocka_unit_test(test_net_by_hand),
+        cmocka_unit_test(test_hydrophobic),
         cmocka_unit_test(test_motion_viscous_hysteresis),
         cmocka_unit_test(test_callback),
         cmocka_unit_test(test_fast_path),
