@@ -20,6 +20,7 @@
  * the chosen model's solve is called directly.
  */
 #include <math.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -202,17 +203,61 @@ static const pendular_model_type *const types[AUTO_NMODEL] = {
     &pendular_model_toroidal_newton, &pendular_model_yl_table,  &pendular_model_young_laplace,
 };
 
+/* candidate_bound: the bound of candidate i in region g as choose reads it
+ * (none but young-laplace's in the last separation bin). */
+static double candidate_bound(int i, int g)
+{
+    return i == YL_INDEX ? pendular_auto_bound(i, g) : g % 6 == 5 ? -1.0 : pendular_auto_bounds[i][g];
+}
+
+/* default_max_error: auto's default max_error in region g: toroidal's bound
+ * there, or pendular_auto_default_max_error where it has no finite one. */
+static double default_max_error(int g)
+{
+    double bt = g % 6 == 5 ? -1.0 : pendular_auto_bounds[TOROIDAL_INDEX][g];
+    return bt >= 0.0 && isfinite(bt) ? bt : pendular_auto_default_max_error;
+}
+
+/* default_choice: the model choose picks in region g under the default
+ * max_error where that follows from the bounds alone (the first candidate
+ * within it, reached before the table, which must be asked; where toroidal
+ * has a finite bound it is always so), else -1.  Computed once per region
+ * and kept in an atomic (any thread may be first; all compute the same). */
+static int default_choice(int g)
+{
+    static _Atomic unsigned char cache[AUTO_NREGION]; /* index + 2; 1: none; 0: not yet */
+    unsigned c = atomic_load_explicit(&cache[g], memory_order_relaxed);
+    if (c == 0) {
+        double me = default_max_error(g);
+        c = 1;
+        for (size_t k = 0; k < NCAND && candidates[k] != TABLE_INDEX; k++) {
+            double b = candidate_bound(candidates[k], g);
+            if (b >= 0.0 && b <= me) {
+                c = (unsigned)candidates[k] + 2;
+                break;
+            }
+        }
+        atomic_store_explicit(&cache[g], (unsigned char)c, memory_order_relaxed);
+    }
+    return (int)c - 2;
+}
+
 /* choose: the index (into pendular_auto_models) of the model auto chooses
  * for nc in region g under max_error me (0: the default), its bound in
  * *bound; -1 if none reaches max_error (err filled). */
 static int choose(const pendular_ncase *nc, int g, double me, double *bound, pendular_error *err)
 {
-    int last = g % 6 == 5; /* the last separation bin: young-laplace only */
-    double bt = last ? -1.0 : pendular_auto_bounds[TOROIDAL_INDEX][g];
-    if (!(me > 0.0)) me = bt >= 0.0 && isfinite(bt) ? bt : pendular_auto_default_max_error;
+    if (!(me > 0.0)) {
+        int i = default_choice(g);
+        if (i >= 0) {
+            *bound = pendular_auto_bounds[i][g]; /* not young-laplace, not the last bin */
+            return i;
+        }
+        me = default_max_error(g);
+    }
     for (size_t k = 0; k < NCAND; k++) {
         int i = candidates[k];
-        double b = i == YL_INDEX ? pendular_auto_bound(i, g) : last ? -1.0 : pendular_auto_bounds[i][g];
+        double b = candidate_bound(i, g);
         if (!(b >= 0.0 && b <= me)) continue;
         if (i == TABLE_INDEX) {
             double c;
@@ -259,8 +304,8 @@ static pendular_status auto_solve(const pendular_ncase *nc, const pendular_optio
         return pendular_fail(err, PENDULAR_ENOTSUP, "tolerance",
                              "model auto runs each model at its default tolerance (where its "
                              "error bounds were measured): ask for max_error instead");
-    int i = choose(nc, pendular_auto_region(nc), o->max_error, &bound, err);
-    if (i < 0) return PENDULAR_ENOTSUP;
+    int g = pendular_auto_region(nc), i = o->max_error > 0.0 ? -1 : default_choice(g);
+    if (i < 0 && (i = choose(nc, g, o->max_error, &bound, err)) < 0) return PENDULAR_ENOTSUP;
     return types[i]->solve(nc, o, types[i]->default_tolerance, NULL, out, err);
 }
 

@@ -12,6 +12,7 @@
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -271,12 +272,26 @@ static pendular_status check_integer(const pendular_field *f, long long v, pendu
     return out_of_bounds(f, f->name, t, err);
 }
 
-/* choice_index: the index of name (n bytes) among f's choices, or -1. */
+/* choice_index: the index of name (n bytes) among f's choices, or -1.  The
+ * choice last found for a field of the table is tried first (a hint kept in
+ * an atomic: a solve under model "auto", the last of seven, skips the walk). */
 static int choice_index(const pendular_field *f, const char *name, size_t n)
 {
+    static _Atomic int hint[NFIELDS];
+    uintptr_t at = (uintptr_t)f - (uintptr_t)fields;
+    _Atomic int *h = at < sizeof fields ? &hint[at / sizeof *fields] : NULL;
     const char *c;
+    if (h) {
+        int k = atomic_load_explicit(h, memory_order_relaxed);
+        if ((c = f->choice((size_t)k)) != NULL && c[0] == name[0] && strncmp(c, name, n) == 0 &&
+            c[n] == '\0')
+            return k;
+    }
     for (size_t i = 0; (c = f->choice(i)) != NULL; i++)
-        if (c[0] == name[0] && strncmp(c, name, n) == 0 && c[n] == '\0') return (int)i;
+        if (c[0] == name[0] && strncmp(c, name, n) == 0 && c[n] == '\0') {
+            if (h) atomic_store_explicit(h, (int)i, memory_order_relaxed);
+            return (int)i;
+        }
     return -1;
 }
 

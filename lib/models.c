@@ -3,6 +3,7 @@
  * (pendular_model_name).  Adding a model: define its pendular_model_type in a
  * file of its own, declare it in model.h, add one line here.
  */
+#include <stdatomic.h>
 #include <string.h>
 
 #include "model.h"
@@ -33,10 +34,15 @@ const char *pendular_model_name(size_t i)
  * default, "toroidal"), or NULL if there is none. */
 const pendular_model_type *pendular_model_find(const char *name)
 {
+    static _Atomic size_t hint; /* the model last found, tried first: a lookup per solve */
     if (name == NULL) return models[0];
+    size_t k = atomic_load_explicit(&hint, memory_order_relaxed);
+    if (models[k]->name[0] == name[0] && strcmp(models[k]->name, name) == 0) return models[k];
     for (size_t i = 0; i < pendular_model_count(); i++)
-        if (models[i]->name[0] == name[0] && strcmp(models[i]->name, name) == 0)
-            return models[i]; /* the first letter first: a lookup per solve */
+        if (models[i]->name[0] == name[0] && strcmp(models[i]->name, name) == 0) {
+            atomic_store_explicit(&hint, i, memory_order_relaxed);
+            return models[i]; /* the first letter first */
+        }
     return NULL;
 }
 
