@@ -90,7 +90,16 @@ static void yl_setup(yl_ctx *c, const pendular_ncase *nc, const pendular_options
  * sinc(turn/2)), and P the toroidal pressure at the section where the
  * model takes its force (torus_force_section).  Returns 0, or -1 where the
  * toroidal family holds no bridge of this volume. */
+static int yl_guess_torus_chi(const yl_ctx *c, double *z, double *chi, double *neck);
 static int yl_guess_torus(const yl_ctx *c, double *z)
+{
+    double chi, neck;
+    return yl_guess_torus_chi(c, z, &chi, &neck);
+}
+
+/* yl_guess_torus_chi: yl_guess_torus, also giving the toroidal filling
+ * angle on b, *chi (radians), and the radius of its force section, *neck. */
+static int yl_guess_torus_chi(const yl_ctx *c, double *z, double *chi, double *neck)
 {
     pendular_ncase nc = {c->r, c->dt, c->vt, c->ta / PENDULAR_DEG, c->tb / PENDULAR_DEG};
     torus_setup ts;
@@ -109,6 +118,8 @@ static int yl_guess_torus(const yl_ctx *c, double *z)
     torus_force_section(&ts, &b, &tr);
     z[1] = tr.pressure;
     z[2] = S;
+    *chi = atan2(b.schi, b.cchi);
+    *neck = tr.neck_radius;
     return 0;
 }
 
@@ -346,7 +357,10 @@ static int yl_walk_loose(yl_ctx *c, yl_shot *s, double *z)
  * 3-D Newton.  Returns 0 with *s and z (psi, P, s), PENDULAR_ENOBRIDGE (no
  * stable bridge at this separation; or, with c->vmax set, none at contact),
  * or -1 (c->engulfed set when the liquid engulfs a sphere). */
-static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *s)
+/* yl_direct: the direct attempts of yl_find (Newton from the warm state,
+ * the cold guesses and the toroidal bridge), keeping a result only if it is
+ * on the stable branch.  Returns 0 with *s and z, or -1. */
+static int yl_direct(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *s)
 {
     if (warm && isfinite(warm->state[0]) && warm->state[0] > 0 && warm->state[0] < M_PI &&
         isfinite(warm->state[1]) && warm->state[3] > 0 &&
@@ -365,6 +379,31 @@ static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *
     yl_guess3(c, z);
     if (yl_newton3(c, z, s) == 0 && yl_stable(s)) return 0;
     if (yl_guess_torus(c, z) == 0 && yl_newton3(c, z, s) == 0 && yl_stable(s)) return 0;
+    return -1;
+}
+
+/* yl_far_branch: 1 when the bridge s, found by a direct attempt, lies far
+ * from the toroidal bridge of c's target (a filling angle, on a or on b,
+ * off by more than a factor YL_FAR, or the neck by more than YL_FAR^2
+ * against the toroidal force section): det3 < 0 does not tell the branch
+ * continuous with the bridge at contact from a far one past further folds
+ * of the family, a nearly pinched neck (r = 0.464, theta = 20/0 deg,
+ * V* = 0.00983, d* = 0.165: neck 0.018 and chi = 66 deg against the
+ * continuous 0.111 and 26 deg).  0 when close, or when the toroidal family
+ * holds no bridge of this volume. */
+static int yl_far_branch(const yl_ctx *c, const yl_shot *s)
+{
+    double zt[3], chi, neck;
+    if (yl_guess_torus_chi(c, zt, &chi, &neck) != 0 || !(zt[0] > 0 && chi > 0 && neck > 0))
+        return 0;
+    double qa = s->psi / zt[0], qb = s->chi / chi, qn = s->yn / neck, f2 = YL_FAR * YL_FAR;
+    return !(qa < YL_FAR && qa > 1 / YL_FAR && qb < YL_FAR && qb > 1 / YL_FAR && qn < f2 &&
+             qn > 1 / f2);
+}
+
+/* yl_robust: the robust path of yl_find (see there). */
+static int yl_robust(yl_ctx *c, double *z, yl_shot *s)
+{
     /* the robust path: each of its stages (the bridge at contact, the turn
        of the angles, the continuation apart) fires at most YL_MAX_SHOTS */
     c->max_shots = c->shots + YL_MAX_SHOTS;
@@ -407,6 +446,24 @@ static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *
         for (int i = 0; i < 3; i++) z[i] = w[i];
         *s = t;
     }
+    return 0;
+}
+
+static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *s)
+{
+    if (yl_direct(c, warm, z, s) != 0) return yl_robust(c, z, s);
+    if (!yl_far_branch(c, s)) return 0;
+    /* far from the toroidal bridge: the continuous branch by continuation
+       decides; the direct result stands only where that path fails */
+    yl_shot sd = *s;
+    double zd[3] = {z[0], z[1], z[2]};
+    int rc = yl_robust(c, z, s);
+    if (rc == 0 || c->stopped) return rc;
+    *s = sd;
+    for (int i = 0; i < 3; i++) z[i] = zd[i];
+    c->engulfed = 0;
+    c->vmax = 0;
+    c->vmax_at = 0;
     return 0;
 }
 

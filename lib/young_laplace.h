@@ -20,6 +20,9 @@
                              starts at most here (yl_turn) */
 #define YL_ENGULF 0.05    /* a filling angle this close to pi (radians):
                              the contact line is at the far pole */
+#define YL_FAR 1.5        /* a direct result whose filling angle is off the
+                             toroidal one by more than this factor is
+                             checked by continuation (yl_far_branch) */
 
 /* A problem being solved: the fixed data of every shot. */
 typedef struct {
