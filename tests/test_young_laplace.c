@@ -626,6 +626,79 @@ static int rk4_reintegrate(double r, double ta, double tb, double psi, double P,
     return 0;
 }
 
+/* check_reintegrated: the bridge o of nc, re-integrated independently
+ * (rk4_reintegrate) from its psi and P, meets b at nc's separation (to 1e-6
+ * of min(sin psi, r)), holds nc's volume and o's chi (1e-6), has the first
+ * integral at b equal to the force (1e-6 of max(|F|, 2e-3 sin psi)) and
+ * does not enter either sphere before it meets b; fails naming `what`. */
+static void check_reintegrated(const char *what, const pendular_ncase *nc,
+                               const pendular_nresult *o)
+{
+    rk4_bridge c = {0, 0, 0, 0, 0};
+    double r = nc->radius_ratio, V = nc->volume;
+    double psi = o->filling_angle_a * PENDULAR_DEG, P = o->pressure;
+    double chi = o->filling_angle_b * PENDULAR_DEG;
+    if (rk4_reintegrate(r, nc->contact_angle_a * PENDULAR_DEG, nc->contact_angle_b * PENDULAR_DEG,
+                        psi, P, chi, nc->separation, &c) != 0)
+        fail_msg("%s: the re-integration never meets b", what);
+    double fs = fmax(fabs(o->force), 2e-3 * sin(psi)), ell = fmin(sin(psi), r);
+    if (!(fabs(c.d - nc->separation) <= 1e-6 * ell && fabs(c.V / V - 1) <= 1e-6 &&
+          fabs(c.chi - chi) <= 1e-6 && fabs(c.Fb - o->force) <= 1e-6 * fs &&
+          c.inside <= 1e-6 * ell))
+        fail_msg("%s: re-integrated d=%.12g V=%.12g chi=%.12g Fb=%.12g inside %.3g "
+                 "against F=%.12g chi=%.12g", what, c.d, c.V, c.chi, c.Fb, c.inside, o->force,
+                 chi);
+}
+
+/* The cold solve stays on the branch continuous with the bridge at contact
+ * (a direct Newton once landed past further folds, det3 < 0 there too, on a
+ * nearly pinched bridge: r = 0.464, theta = 20/0 deg, V* = 0.00983 gave
+ * F* = 0.108 at d* = 0.165 and 0.733 at 0.168, toroidal 0.70 at both).  Along
+ * 40 separations from contact to 0.97 of the stability limit, for that case
+ * and three random small-angle ones (all three jumped near the limit), each bridge
+ * re-integrates exactly (check_reintegrated), its force is within 10 % of
+ * the toroidal one (the small concave bridges of test_toroidal_close), and
+ * from one separation to the next it changes as the toroidal force does,
+ * to 6 % of F* (a change of branch moves it by 50-500 %). */
+static void test_branch_continuous(void **state)
+{
+    (void)state;
+    static const double cases[][5] = { /* r, V*, theta_a, theta_b */
+        {0.464, 0.00983, 20, 0},
+        {0.31757, 1.33698e-05, 38.25, 32.35},
+        {0.248465, 8.80239e-05, 30.56, 22.6},
+        {0.817535, 0.000109436, 28.88, 27.83},
+    };
+    pendular_options po = pendular_options_default();
+    po.max_iterations = 100;
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        const double *q = cases[k];
+        pendular_ncase nc = {q[0], 0, q[1], q[2], q[3]};
+        pendular_error e = {0};
+        double lim = 0, fp = 0, tp = 0;
+        assert_int_equal(YL.limit(&nc, &po, YL.default_tolerance, &lim, &e), PENDULAR_OK);
+        for (int i = 0; i < 40; i++) {
+            nc.separation = 0.97 * lim * i / 39.0;
+            pendular_nresult o = {0}, t = {0};
+            char what[160];
+            snprintf(what, sizeof what, "r=%g d=%g V*=%g theta=%g/%g", q[0], nc.separation, q[1],
+                     q[2], q[3]);
+            if (YL.solve(&nc, &po, YL.default_tolerance, NULL, &o, &e) != PENDULAR_OK)
+                fail_msg("%s: %s", what, e.message);
+            check_reintegrated(what, &nc, &o);
+            assert_int_equal(pendular_model_toroidal.solve(&nc, &po, 1e-12, NULL, &t, &e),
+                             PENDULAR_OK);
+            if (!(fabs(t.force - o.force) <= 0.1 * fabs(o.force)))
+                fail_msg("%s: toroidal %g against %g", what, t.force, o.force);
+            if (i > 0 && !(fabs((o.force - fp) - (t.force - tp)) <= 0.06 * fabs(o.force)))
+                fail_msg("%s: F* %g after %g, toroidal %g after %g", what, o.force, fp, t.force,
+                         tp);
+            fp = o.force;
+            tp = t.force;
+        }
+    }
+}
+
 /* Every case of a fixed grid over the pendular domain — r = 1, 0.1, 0.001;
  * both angles in {0, 90, 170} deg; V* / r^3 = 1e-6, 1e-2, 10, 1000 (V* <= 1);
  * at contact and at 0.3 of Lian's distance — is answered by a bridge or by
@@ -666,19 +739,7 @@ static void test_domain_grid(void **state)
                  th[b]);
         if (st == PENDULAR_OK) {
             n_ok++;
-            rk4_bridge c = {0, 0, 0, 0, 0};
-            double psi = o.filling_angle_a * PENDULAR_DEG, P = o.pressure;
-            double chi = o.filling_angle_b * PENDULAR_DEG;
-            if (rk4_reintegrate(r, th[a] * PENDULAR_DEG, th[b] * PENDULAR_DEG, psi, P, chi,
-                                nc.separation, &c) != 0)
-                fail_msg("%s: the re-integration never meets b", what);
-            double fs = fmax(fabs(o.force), 2e-3 * sin(psi)), ell = fmin(sin(psi), r);
-            if (!(fabs(c.d - nc.separation) <= 1e-6 * ell && fabs(c.V / V - 1) <= 1e-6 &&
-                  fabs(c.chi - chi) <= 1e-6 && fabs(c.Fb - o.force) <= 1e-6 * fs &&
-                  c.inside <= 1e-6 * ell))
-                fail_msg("%s: re-integrated d=%.12g V=%.12g chi=%.12g Fb=%.12g inside %.3g "
-                         "against F=%.12g chi=%.12g", what, c.d, c.V, c.chi, c.Fb, c.inside,
-                         o.force, chi);
+            check_reintegrated(what, &nc, &o);
             if (q == 0 && th[a] < 90 && th[b] < 90 && vs[k] <= 1e-2) {
                 pendular_nresult t = {0};
                 pendular_error te = {0};
@@ -740,6 +801,7 @@ int main(void)
         cmocka_unit_test(test_mixed_angles),        cmocka_unit_test(test_toroidal_close),
         cmocka_unit_test(test_engulfing),           cmocka_unit_test(test_max_iterations),
         cmocka_unit_test(test_stability_limit_unequal), cmocka_unit_test(test_domain_grid),
+        cmocka_unit_test(test_branch_continuous),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
