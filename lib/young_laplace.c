@@ -346,17 +346,6 @@ static int yl_walk_loose(yl_ctx *c, yl_shot *s, double *z)
     return 0;
 }
 
-/* yl_find: the stable bridge of c's target.  Tries 2-D Newton with the
- * event shot from the warm state (a tangent predictor along d), then from
- * the cold guess; then 3-D Newton from the cold guess and from the toroidal
- * bridge (yl_guess_torus); keeping a result only if it is on the stable
- * branch.  Otherwise the robust path: the bridge at contact by continuation
- * in volume (yl_contact; where that fails at large angles, at angles of at
- * most YL_TURN_FROM and then continued in the angles, yl_turn), then
- * continuation in d along the curve of fixed volume (yl_walk), polished by
- * 3-D Newton.  Returns 0 with *s and z (psi, P, s), PENDULAR_ENOBRIDGE (no
- * stable bridge at this separation; or, with c->vmax set, none at contact),
- * or -1 (c->engulfed set when the liquid engulfs a sphere). */
 /* yl_direct: the direct attempts of yl_find (Newton from the warm state,
  * the cold guesses and the toroidal bridge), keeping a result only if it is
  * on the stable branch.  Returns 0 with *s and z, or -1. */
@@ -401,7 +390,8 @@ static int yl_far_branch(const yl_ctx *c, const yl_shot *s)
              qn > 1 / f2);
 }
 
-/* yl_robust: the robust path of yl_find (see there). */
+/* yl_robust: the robust path of yl_find (see there), from no start;
+ * returns as yl_find. */
 static int yl_robust(yl_ctx *c, double *z, yl_shot *s)
 {
     /* the robust path: each of its stages (the bridge at contact, the turn
@@ -449,12 +439,28 @@ static int yl_robust(yl_ctx *c, double *z, yl_shot *s)
     return 0;
 }
 
+/* yl_find: the stable bridge of c's target.  Tries 2-D Newton with the
+ * event shot from the warm state (a tangent predictor along d), then from
+ * the cold guess; then 3-D Newton from the cold guess and from the toroidal
+ * bridge (yl_guess_torus); keeping a result only if it is on the stable
+ * branch (yl_direct), and only if it is near the toroidal bridge
+ * (yl_far_branch); a far one is replaced by the robust path's bridge
+ * where that path finds one.  Otherwise the robust path: the bridge at
+ * contact by continuation in volume (yl_contact; where that fails at large
+ * angles, at angles of at
+ * most YL_TURN_FROM and then continued in the angles, yl_turn), then
+ * continuation in d along the curve of fixed volume (yl_walk), polished by
+ * 3-D Newton.  Returns 0 with *s and z (psi, P, s), PENDULAR_ENOBRIDGE (no
+ * stable bridge at this separation; or, with c->vmax set, none at contact),
+ * or -1 (c->engulfed set when the liquid engulfs a sphere). */
 static int yl_find(yl_ctx *c, const pendular_nresult *warm, double *z, yl_shot *s)
 {
     if (yl_direct(c, warm, z, s) != 0) return yl_robust(c, z, s);
     if (!yl_far_branch(c, s)) return 0;
     /* far from the toroidal bridge: the continuous branch by continuation
-       decides; the direct result stands only where that path fails */
+       decides where that path finds it; elsewhere the direct result stands
+       (the path's no-bridge is not final: at large angles its detour from
+       contact misses bridges that the direct attempts find) */
     yl_shot sd = *s;
     double zd[3] = {z[0], z[1], z[2]};
     int rc = yl_robust(c, z, s);
