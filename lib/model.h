@@ -9,7 +9,8 @@
  *
  * The driver validates the case and options, applies the rupture criterion,
  * and only then calls solve(), so a model may assume: 0 < r <= 1, d >= 0,
- * V* in [PENDULAR_MIN_VOLUME, PENDULAR_MAX_VOLUME], 0 <= theta < 90 degrees,
+ * V* in [PENDULAR_MIN_VOLUME, PENDULAR_MAX_VOLUME], 0 <= theta < 180 degrees
+ * (a model that cannot take an angle answers not_supported),
  * and d no larger than the rupture distance of the chosen criterion.
  */
 #ifndef PENDULAR_MODEL_H
@@ -52,6 +53,17 @@ extern const pendular_model_type pendular_model_willett;         /* willett.c */
 extern const pendular_model_type pendular_model_rabinovich;      /* rabinovich.c */
 extern const pendular_model_type pendular_model_yl_table;        /* yl_table.c */
 extern const pendular_model_type pendular_model_auto;            /* auto.c */
+
+/* pendular_effective_options: o with the defaults filled in (o may be
+ * NULL): the default model and criterion, max_iterations 0 -> 100, and a
+ * budget > 0 turned into a deadline counted from now. */
+pendular_options pendular_effective_options(const pendular_options *o);
+
+/* pendular_normalise_unchecked: the normalised form of a case already
+ * validated (larger sphere first, lengths / R_max, angles swapped with the
+ * spheres; a ratio or volume within the validation's slack of its bound is
+ * put onto it).  *swapped (may be NULL) says whether b was the larger. */
+void pendular_normalise_unchecked(const pendular_case *c, pendular_ncase *nc, int *swapped);
 
 /* pendular_lian_distance: Lian et al. 1993's rupture distance d*_rup =
  * (1 + theta_mean/2) V*^(1/3) of nc (theta_mean the mean angle in radians). */

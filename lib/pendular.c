@@ -212,8 +212,8 @@ pendular_status pendular_validate(const pendular_case *c, const pendular_options
     return validate_physical(c, o, PENDULAR_FOR_FORCE, err);
 }
 
-/* normalise_unchecked: the normalised form of a validated case. */
-static void normalise_unchecked(const pendular_case *c, pendular_ncase *nc, int *swapped)
+/* pendular_normalise_unchecked: see model.h. */
+void pendular_normalise_unchecked(const pendular_case *c, pendular_ncase *nc, int *swapped)
 {
     int sw = c->radius_b > c->radius_a;
     double R = sw ? c->radius_b : c->radius_a;
@@ -234,12 +234,12 @@ pendular_status pendular_normalise(const pendular_case *c, pendular_ncase *nc, i
     memset(nc, 0, sizeof *nc);
     if (swapped) *swapped = 0;
     if (st) return st;
-    normalise_unchecked(c, nc, swapped);
+    pendular_normalise_unchecked(c, nc, swapped);
     return PENDULAR_OK;
 }
 
-/* effective: o with defaults filled in (o may be NULL). */
-static pendular_options effective(const pendular_options *o)
+/* pendular_effective_options: see model.h. */
+pendular_options pendular_effective_options(const pendular_options *o)
 {
     pendular_options e = o ? *o : pendular_options_default();
     if (e.model == NULL) e.model = "toroidal";
@@ -305,7 +305,7 @@ pendular_status pendular_rupture_distance(const pendular_ncase *nc, const pendul
     *d_rup = 0.0;
     pendular_status st = pendular_validate_normalised(&c, o, err);
     if (st) return st;
-    pendular_options e = effective(o);
+    pendular_options e = pendular_effective_options(o);
     return rupture_unchecked(&c, &e, d_rup, err);
 }
 
@@ -357,7 +357,7 @@ static pendular_status solve_valid(const pendular_ncase *nc, const pendular_opti
                                    pendular_error *err)
 {
     double d_rup;
-    pendular_options e = effective(o);
+    pendular_options e = pendular_effective_options(o);
     pendular_status st = rupture_unchecked(nc, &e, &d_rup, err);
     if (st) {
         memset(out, 0, sizeof *out);
@@ -468,7 +468,7 @@ pendular_status pendular_force(const pendular_case *c, const pendular_options *o
     pendular_status st = validate_physical(c, o, PENDULAR_FOR_FORCE, &err);
     if (st == PENDULAR_OK) {
         /* valid by construction (the clamps of normalise_unchecked) */
-        normalise_unchecked(c, &nc, NULL);
+        pendular_normalise_unchecked(c, &nc, NULL);
         st = solve_valid(&nc, o, NULL, &nr, &err);
     }
     if (st != PENDULAR_OK) {
@@ -603,7 +603,7 @@ static pendular_status curve_core(const pendular_ncase *nc, const pendular_optio
     if (!(d_min >= 0.0 && d_min <= 1e300))
         return pendular_fail(err, PENDULAR_EINVAL, "separation_min",
                              "separation_min = %.15g (normalised) is outside [0, 1e300]", d_min);
-    pendular_options e = effective(o);
+    pendular_options e = pendular_effective_options(o);
     if ((st = rupture_unchecked(&c, &e, d_rup, err))) {
         /* without a rupture distance no point can be solved: the curve as a
            whole fails (err->field "rupture" says so; no number is invented)
@@ -703,7 +703,7 @@ pendular_status pendular_normalise_curve(const pendular_case *c, const pendular_
     if (st) return st;
     pendular_case c0 = *c;
     c0.separation = 0.0;
-    normalise_unchecked(&c0, nc, swapped);
+    pendular_normalise_unchecked(&c0, nc, swapped);
     double R = fmax(c->radius_a, c->radius_b);
     *d_min = r->separation_min / R;
     *d_max = r->separation_max == -1.0 ? -1.0 : r->separation_max / R;

@@ -599,10 +599,6 @@ static void solve_pair(const pendular_scene *s, pendular_scene_pair *p,
  * a non-finite output the scene does not use; here only the force is read.)
  */
 
-/* The library's default iteration cap (pendular.h: max_iterations 0 =
- * default, 100). */
-#define DEFAULT_MAX_ITERATIONS 100
-
 /* The scene-wide part of the direct solve, resolved once per call. */
 typedef struct {
     int fast;                       /* 0: every pair takes the full path */
@@ -619,10 +615,7 @@ static plan make_plan(const pendular_scene *s)
 {
     plan pl;
     memset(&pl, 0, sizeof pl);
-    pl.e = s->options;
-    if (!pl.e.model) pl.e.model = pendular_model_name(0); /* the default model */
-    if (!pl.e.rupture) pl.e.rupture = "lian";
-    if (pl.e.max_iterations == 0) pl.e.max_iterations = DEFAULT_MAX_ITERATIONS;
+    pl.e = pendular_effective_options(&s->options); /* a budget: not fast, below */
     pl.lian = strcmp(pl.e.rupture, "lian") == 0;
     pl.viscous = s->has_viscosity && s->has_velocities;
     pl.separation = pendular_field_find("separation", 10);
@@ -666,19 +659,14 @@ static int fast_pair(const pendular_scene *s, const plan *pl, pendular_scene_pai
     if (pendular_field_check(pl->separation, &c, NULL) != PENDULAR_OK) return -1;
     if (pl->viscous && pendular_field_check(pl->relative_velocity, &d, NULL) != PENDULAR_OK)
         return -1;
-    /* the moving case (fill_pair chose its angles), normalised as
-       pendular_normalise does: larger sphere first, lengths / R_max */
-    int sw = c.radius_b > c.radius_a;
-    double R = sw ? c.radius_b : c.radius_a;
+    /* the moving case (fill_pair chose its angles), normalised; a ratio or
+       volume beyond a bound takes the full path: the library decides */
+    double R = fmax(c.radius_a, c.radius_b), v = c.volume / (R * R * R);
+    if (!(fmin(c.radius_a, c.radius_b) / R >= PENDULAR_MIN_RADIUS_RATIO &&
+          v >= PENDULAR_MIN_VOLUME && v <= PENDULAR_MAX_VOLUME))
+        return -1;
     pendular_ncase nc;
-    nc.radius_ratio = (sw ? c.radius_a : c.radius_b) / R;
-    nc.separation = c.separation / R;
-    nc.volume = c.volume / (R * R * R);
-    nc.contact_angle_a = sw ? c.contact_angle_b : c.contact_angle_a;
-    nc.contact_angle_b = sw ? c.contact_angle_a : c.contact_angle_b;
-    if (!(nc.radius_ratio >= PENDULAR_MIN_RADIUS_RATIO && nc.volume >= PENDULAR_MIN_VOLUME &&
-          nc.volume <= PENDULAR_MAX_VOLUME))
-        return -1; /* at or beyond a bound: the library decides */
+    pendular_normalise_unchecked(&c, &nc, NULL);
     const pendular_model_type *m = pl->m;
     double tol = pl->tol, bound = -1.0;
     if (!m) { /* auto: the cheapest model within max_error, at its default tolerance */
