@@ -288,15 +288,28 @@ static void check_file(pd_cache *c)
             c->path);
 }
 
+/* deadline_in: the CLOCK_REALTIME time timeout_ms from now (for
+ * pthread_cond_timedwait). */
+static struct timespec deadline_in(int timeout_ms)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_REALTIME, &t);
+    t.tv_sec += timeout_ms / 1000;
+    t.tv_nsec += (long)(timeout_ms % 1000) * 1000000L;
+    if (t.tv_nsec >= 1000000000L) {
+        t.tv_sec++;
+        t.tv_nsec -= 1000000000L;
+    }
+    return t;
+}
+
 /* take_batch: wait for pending entries (or stop), checking the file every
  * second; returns the end of the batch [head, end), equal to head when
  * stopping with nothing left.  Called with qmu held. */
 static size_t take_batch(pd_cache *c)
 {
     while (!c->stop && c->head == c->tail) {
-        struct timespec t;
-        clock_gettime(CLOCK_REALTIME, &t);
-        t.tv_sec += 1;
+        struct timespec t = deadline_in(1000);
         if (pthread_cond_timedwait(&c->qcv, &c->qmu, &t) != 0) {
             pthread_mutex_unlock(&c->qmu);
             check_file(c);
@@ -812,14 +825,7 @@ void pd_cache_reject(pd_cache *c, const char *key)
  * target.  Returns 0 if it did, -1 on timeout.  Caller holds qmu. */
 static int wait_done(pd_cache *c, size_t target, int timeout_ms)
 {
-    struct timespec deadline;
-    clock_gettime(CLOCK_REALTIME, &deadline);
-    deadline.tv_sec += timeout_ms / 1000;
-    deadline.tv_nsec += (long)(timeout_ms % 1000) * 1000000L;
-    if (deadline.tv_nsec >= 1000000000L) {
-        deadline.tv_sec++;
-        deadline.tv_nsec -= 1000000000L;
-    }
+    struct timespec deadline = deadline_in(timeout_ms);
     while (c->head < target)
         if (pthread_cond_timedwait(&c->donecv, &c->qmu, &deadline) != 0) break;
     return c->head >= target ? 0 : -1;
@@ -829,14 +835,7 @@ static int wait_done(pd_cache *c, size_t target, int timeout_ms)
  * holds qmu. */
 static void wait_room(pd_cache *c, int timeout_ms)
 {
-    struct timespec deadline;
-    clock_gettime(CLOCK_REALTIME, &deadline);
-    deadline.tv_sec += timeout_ms / 1000;
-    deadline.tv_nsec += (long)(timeout_ms % 1000) * 1000000L;
-    if (deadline.tv_nsec >= 1000000000L) {
-        deadline.tv_sec++;
-        deadline.tv_nsec -= 1000000000L;
-    }
+    struct timespec deadline = deadline_in(timeout_ms);
     while (c->tail - c->head >= QUEUE_CAP && !c->stop)
         if (pthread_cond_timedwait(&c->donecv, &c->qmu, &deadline) != 0) break;
 }
