@@ -17,18 +17,10 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include "benchutil.h"
 #include "pendular.h"
 
 #define N 100000
-
-/* now: this process's CPU time in seconds (the machine is shared: wall
- * time would count the other sessions). */
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 /* children: the CPU time (user + system) of the waited-for children. */
 static double children(void)
@@ -81,9 +73,9 @@ int main(int argc, char **argv)
     int bad = 0;
     for (int k = 0; k < 3; k++) {
         pendular_result res;
-        double t0 = now();
+        double t0 = cpu_s();
         for (int i = 0; i < N; i++) bad += pendular_force(&c[i], NULL, &res) != PENDULAR_OK;
-        double t = now() - t0;
+        double t = cpu_s() - t0;
         if (t < solve) solve = t;
     }
     char jpath[512], cpath[512], cmd[1600];

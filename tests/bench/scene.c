@@ -32,28 +32,13 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "benchutil.h"
 #include "pendular_scene.h"
 
 #define N_PARTICLES 100000
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-
-/* now_s: CLOCK_MONOTONIC in seconds. */
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-/* cpu_s: this process's CPU time (all threads) in seconds. */
-static double cpu_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 /* rnd: uniform in [0, 1) from a 64-bit LCG. */
 static double rnd(uint64_t *s)
@@ -154,25 +139,25 @@ static int run_once(const char *doc, size_t len, const char *model, int nthreads
     pendular_scene_input in;
     pendular_error e;
     pendular_scene_result r;
-    double t0 = now_s();
+    double t0 = 1e-9 * now_ns();
     if (pendular_scene_read_json(doc, len, N_PARTICLES, &in, &e)) {
         fprintf(stderr, "bench scene: %s\n", e.message);
         pendular_scene_input_free(&in);
         return -1;
     }
     in.scene.options.model = model;
-    double t1 = now_s();
+    double t1 = 1e-9 * now_ns();
     if (pendular_scene_pairs(&in.scene, &r)) {
         fprintf(stderr, "bench scene: %s\n", r.error.message);
         pendular_scene_free(&r);
         pendular_scene_input_free(&in);
         return -1;
     }
-    double t2 = now_s(), c2 = cpu_s();
+    double t2 = 1e-9 * now_ns(), c2 = cpu_s();
     t->threads = pendular_scene_solve_all(&in.scene, &r, nthreads, NULL, NULL);
     t->candidates = r.n_pairs;
     pendular_status st = pendular_scene_finish(&in.scene, &r, NULL, NULL);
-    double t3 = now_s();
+    double t3 = 1e-9 * now_ns();
     t->solve_cpu = cpu_s() - c2;
     if (st) fprintf(stderr, "bench scene: %s\n", r.error.message);
     t->bridges = r.bridges_solved;
@@ -188,7 +173,7 @@ static int run_once(const char *doc, size_t len, const char *model, int nthreads
     char *body = NULL;
     size_t blen = 0;
     if (!st) body = pendular_scene_write_json(&in.scene, &r, t3 - t0, &blen);
-    double t4 = now_s();
+    double t4 = 1e-9 * now_ns();
     t->bytes = blen;
     free(body);
     pendular_scene_free(&r);

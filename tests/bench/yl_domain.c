@@ -23,14 +23,6 @@
 #include "benchutil.h"
 #include "model.h"
 
-/* cpu_ms: this process's CPU time in milliseconds. */
-static double cpu_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
-
 #define NCASES 2000
 
 /* A tally of answers and times. */
@@ -49,10 +41,10 @@ static void solve_one(const pendular_ncase *nc, tally *y)
     pendular_error e;
     memset(&o, 0, sizeof o);
     memset(&e, 0, sizeof e);
-    double t0 = cpu_ms();
+    double t0 = 1e3 * cpu_s();
     pendular_status st = pendular_model_young_laplace.solve(
         nc, &po, pendular_model_young_laplace.default_tolerance, NULL, &o, &e);
-    y->t[y->n++] = cpu_ms() - t0;
+    y->t[y->n++] = 1e3 * cpu_s() - t0;
     if (st == PENDULAR_OK) y->ok++;
     else if (st == PENDULAR_ENOBRIDGE && e.field && strcmp(e.field, "separation") == 0) y->sep++;
     else if (st == PENDULAR_ENOBRIDGE && strstr(e.message, "engulfs")) y->eng++;
